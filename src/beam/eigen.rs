@@ -1,0 +1,197 @@
+//! Lowest eigenpairs of the symmetric definite pencil K v = λ M v for banded
+//! K, M with a known null space (the rigid-body modes of a free–free beam).
+//!
+//! Method (Wilkinson's bisection with inverse iteration, as LAPACK's
+//! `dstebz`/`dstein` for tridiagonal matrices, here on the band):
+//! 1. **Sturm bisection**: the number of eigenvalues below σ equals the
+//!    number of negative pivots of LDLᵀ(K − σM) ([`super::banded`]). Each
+//!    eigenvalue λ_j is bracketed and bisected to relative width 4ε; counts
+//!    are shared between brackets. This never skips or duplicates an
+//!    eigenvalue, so the mode count is honest also above the shear cut-off
+//!    where the Timoshenko beam's second spectrum starts.
+//! 2. **Inverse iteration** at σ = λ_j with M-orthogonalisation against the
+//!    rigid modes and the eigenvectors already found, then the Rayleigh
+//!    quotient as the final eigenvalue.
+//!
+//! Cost: O(n b²) per factorisation, about 60 factorisations per eigenvalue.
+
+use super::banded::{BandedLdlt, SymmetricBanded};
+use crate::error::BeamError;
+
+/// Eigenvalues and M-normalised eigenvectors of K v = λ M v above the
+/// null space.
+#[derive(Debug, Clone)]
+pub struct BandedGeneralizedEigen {
+    /// λ_j ascending.
+    pub eigenvalues: Vec<f64>,
+    /// v_j with v_jᵀ M v_j = 1.
+    pub eigenvectors: Vec<Vec<f64>>,
+    /// Number of factorisations of K − σM performed (cost counter).
+    pub factorisations: usize,
+}
+
+impl BandedGeneralizedEigen {
+    /// The `count` lowest eigenpairs above the null space spanned by `null`
+    /// (vectors with K v = 0, M-orthonormal). `index` of the first returned
+    /// mode in error messages is `null.len()`.
+    pub fn new(
+        k: &SymmetricBanded,
+        m: &SymmetricBanded,
+        null: &[Vec<f64>],
+        count: usize,
+    ) -> Result<Self, BeamError> {
+        let n0 = null.len();
+        let mut factorisations = 0usize;
+        let mut sturm = |sigma: f64| {
+            factorisations += 1;
+            BandedLdlt::new(&k.shifted(sigma, m)).negative_pivots()
+        };
+
+        // Upper bound: grow until the Sturm count covers every target.
+        let scale = (0..k.order())
+            .map(|i| k.get(i, i))
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let mut hi = 1e-12 * scale
+            / (0..m.order())
+                .map(|i| m.get(i, i))
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE);
+        let mut tries = 0;
+        while sturm(hi) < n0 + count {
+            hi *= 8.0;
+            tries += 1;
+            if tries > 200 || !hi.is_finite() {
+                return Err(BeamError::Eigen {
+                    mode: n0 + count - 1,
+                    reason: "no upper bound for the eigenvalue (mass matrix singular?)".into(),
+                });
+            }
+        }
+
+        // Shared bisection brackets: count(lo_j) ≤ n0 + j < count(hi_j).
+        let mut lo = vec![0.0_f64; count];
+        let mut up = vec![hi; count];
+        for j in 0..count {
+            let target = n0 + j;
+            let mut iterations = 0;
+            while up[j] - lo[j] > 4.0 * f64::EPSILON * up[j] {
+                let mid = 0.5 * (lo[j] + up[j]);
+                if mid <= lo[j] || mid >= up[j] {
+                    break;
+                }
+                let c = sturm(mid);
+                for t in j..count {
+                    if c <= n0 + t {
+                        lo[t] = lo[t].max(mid);
+                    } else {
+                        up[t] = up[t].min(mid);
+                    }
+                }
+                iterations += 1;
+                if iterations > 400 {
+                    return Err(BeamError::Eigen {
+                        mode: target,
+                        reason: "bisection did not converge".into(),
+                    });
+                }
+            }
+        }
+
+        let mut eigenvalues = Vec::with_capacity(count);
+        let mut eigenvectors: Vec<Vec<f64>> = Vec::with_capacity(count);
+        for j in 0..count {
+            let sigma = 0.5 * (lo[j] + up[j]);
+            let factor = BandedLdlt::new(&k.shifted(sigma, m));
+            factorisations += 1;
+            let mut v = start_vector(k.order(), j);
+            orthogonalise(&mut v, m, null.iter().chain(eigenvectors.iter()));
+            normalise(&mut v, m);
+            let mut converged = false;
+            for _ in 0..30 {
+                let mut y = factor.solve(&m.mul_vec(&v));
+                // Twice is enough (Kahan's "twice is enough" for Gram–Schmidt).
+                for _ in 0..2 {
+                    orthogonalise(&mut y, m, null.iter().chain(eigenvectors.iter()));
+                }
+                if !normalise(&mut y, m) {
+                    return Err(BeamError::Eigen {
+                        mode: n0 + j,
+                        reason: "inverse iteration broke down".into(),
+                    });
+                }
+                // Both M-normalised: converged when the direction is fixed.
+                let change = 1.0 - m.bilinear(&y, &v).abs();
+                v = y;
+                if change < 1e-13 {
+                    converged = true;
+                    break;
+                }
+            }
+            let lambda = k.bilinear(&v, &v);
+            if !converged {
+                let (kv, mv) = (k.mul_vec(&v), m.mul_vec(&v));
+                let residual = kv
+                    .iter()
+                    .zip(&mv)
+                    .map(|(a, b)| (a - lambda * b).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let size = kv.iter().map(|a| a * a).sum::<f64>().sqrt();
+                if !(residual <= 1e-8 * size) {
+                    return Err(BeamError::Eigen {
+                        mode: n0 + j,
+                        reason: format!(
+                            "inverse iteration left relative residual {:.3e}",
+                            residual / size
+                        ),
+                    });
+                }
+            }
+            eigenvalues.push(lambda);
+            eigenvectors.push(v);
+        }
+        Ok(Self {
+            eigenvalues,
+            eigenvectors,
+            factorisations,
+        })
+    }
+}
+
+/// Scales `v` to vᵀ M v = 1; false if that is impossible.
+fn normalise(v: &mut [f64], m: &SymmetricBanded) -> bool {
+    let norm = m.bilinear(v, v).sqrt();
+    if norm.is_finite() && norm > 0.0 {
+        v.iter_mut().for_each(|t| *t /= norm);
+        true
+    } else {
+        false
+    }
+}
+
+/// Deterministic start vector with components in every direction.
+fn start_vector(n: usize, seed: usize) -> Vec<f64> {
+    let mut state = 0x9E37_79B9_7F4A_7C15_u64 ^ (seed as u64).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    (0..n)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect()
+}
+
+/// Removes from `v` its M-projection on each (M-normalised) vector of `basis`.
+fn orthogonalise<'a>(
+    v: &mut [f64],
+    m: &SymmetricBanded,
+    basis: impl Iterator<Item = &'a Vec<f64>>,
+) {
+    let mv = m.mul_vec(v);
+    for b in basis {
+        let c: f64 = b.iter().zip(&mv).map(|(x, y)| x * y).sum();
+        v.iter_mut().zip(b).for_each(|(x, y)| *x -= c * y);
+    }
+}

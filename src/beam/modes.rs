@@ -1,0 +1,281 @@
+//! Dry modes of the free–free hull girder (THEORY.md §2): rigid heave and
+//! pitch about x_G (modes 0, 1) and flexible modes 2, 3, … with their
+//! generalized masses a_rr = ∫ (m Z_r² + I_y Θ_r²) dx (M 2-34) and modal
+//! loads M_r = −EI Θ_r' (hogging positive), Q_r = kGA Γ_r.
+//!
+//! Normalisation (THEORY.md §1): ψ_r = +1 at the forward end of the beam.
+//! The pitch shape is ψ₁ = (x − x_G)/(x_F − x_G). A flexible mode whose
+//! forward-end deflection vanishes (< 1e-6 of its largest) is scaled to a
+//! largest deflection of +1 instead, and flagged.
+//!
+//! Modal loads are recovered from element equilibrium,
+//! f_e = (K_e − ω² M_e) u_e = (−Q, −EIΘ', +Q, +EIΘ') at (aft, forward) ends,
+//! which is more accurate than differentiating the interpolation; values at
+//! a node are the mean of the two adjacent element ends.
+
+use super::assembly::Beam;
+use super::eigen::BandedGeneralizedEigen;
+use crate::error::BeamError;
+use crate::ship::{Analysis, Structure};
+use serde::Serialize;
+
+/// What kind of mode it is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModeKind {
+    /// Rigid heave (ψ = 1).
+    Heave,
+    /// Rigid pitch about x_G.
+    Pitch,
+    /// Flexible (two-node and up).
+    Flexible,
+}
+
+/// One dry mode with its shapes at the mesh nodes.
+#[derive(Debug, Clone, Serialize)]
+pub struct DryMode {
+    /// r: 0 heave, 1 pitch, 2 two-node, …
+    pub index: usize,
+    /// Rigid or flexible.
+    pub kind: ModeKind,
+    /// Number of zero crossings of the deflection (0 for rigid modes).
+    pub nodes: usize,
+    /// Dry natural circular frequency ω_r, rad/s.
+    pub omega: f64,
+    /// ω_r / 2π, Hz.
+    pub frequency_hz: f64,
+    /// Generalized mass a_rr, kg, for this normalisation.
+    pub generalized_mass: f64,
+    /// True when ω_r exceeds the lowest local shear cut-off √(kGA/I_y).
+    pub above_shear_cutoff: bool,
+    /// True when ψ(forward end) ≈ 0 and the largest deflection was scaled to 1.
+    pub normalised_by_maximum: bool,
+    /// Z_r = ψ_r at the nodes (dimensionless).
+    pub deflection: Vec<f64>,
+    /// Θ_r at the nodes, rad/m.
+    pub rotation: Vec<f64>,
+    /// M_r = −EI Θ_r' at the nodes, N m per unit modal coordinate (hogging +).
+    pub bending_moment: Vec<f64>,
+    /// Q_r = kGA Γ_r at the nodes, N per unit modal coordinate.
+    pub shear_force: Vec<f64>,
+}
+
+/// The dry modes of one hull girder.
+#[derive(Debug, Clone)]
+pub struct DryModes {
+    /// The discretised beam (for interpolation of the shapes at any x).
+    pub beam: Beam,
+    /// Modes 0 (heave), 1 (pitch), 2… (flexible).
+    pub modes: Vec<DryMode>,
+    /// Global DOF vectors of each mode, in the same normalisation.
+    pub vectors: Vec<Vec<f64>>,
+    /// Total mass from the assembled mass matrix, kg.
+    pub total_mass: f64,
+    /// Centre of gravity x_G, m from the AP.
+    pub centre_of_gravity: f64,
+    /// Lowest local shear cut-off √(kGA/I_y), rad/s (None if I_y ≡ 0).
+    pub shear_cutoff: Option<f64>,
+    /// Factorisations of K − σM used by the eigen-solver.
+    pub factorisations: usize,
+}
+
+impl DryModes {
+    /// Solves the free–free dry-mode problem with the settings of `analysis`.
+    pub fn new(structure: &Structure, analysis: &Analysis) -> Result<DryModes, BeamError> {
+        let beam = Beam::new(structure, analysis.elements);
+        let n = beam.dofs();
+        let available = n.saturating_sub(2);
+        if analysis.flexible_modes > available {
+            return Err(BeamError::TooManyModes {
+                requested: analysis.flexible_modes,
+                elements: beam.mesh.element_count(),
+                available,
+            });
+        }
+        let (k, m) = (&beam.stiffness, &beam.mass);
+        let nodes = beam.mesh.nodes();
+        let x_fwd = nodes[nodes.len() - 1];
+
+        // Rigid modes, exact in the interdependent interpolation.
+        let heave: Vec<f64> = (0..n).map(|i| if i % 2 == 0 { 1.0 } else { 0.0 }).collect();
+        let raw_pitch: Vec<f64> = (0..n)
+            .map(|i| if i % 2 == 0 { nodes[i / 2] } else { 1.0 })
+            .collect();
+        let total_mass = m.bilinear(&heave, &heave);
+        let x_g = m.bilinear(&heave, &raw_pitch) / total_mass;
+        let arm = if x_fwd - x_g > 1e-9 * (x_fwd - nodes[0]) {
+            x_fwd - x_g
+        } else {
+            1.0
+        };
+        let pitch: Vec<f64> = (0..n)
+            .map(|i| {
+                if i % 2 == 0 {
+                    (nodes[i / 2] - x_g) / arm
+                } else {
+                    1.0 / arm
+                }
+            })
+            .collect();
+        let null: Vec<Vec<f64>> = [&heave, &pitch]
+            .iter()
+            .map(|v| {
+                let s = m.bilinear(v, v).sqrt();
+                v.iter().map(|t| t / s).collect()
+            })
+            .collect();
+
+        let eig = BandedGeneralizedEigen::new(k, m, &null, analysis.flexible_modes)?;
+        let shear_cutoff = shear_cutoff(structure);
+
+        let mut vectors = vec![heave, pitch];
+        let mut modes = Vec::with_capacity(2 + analysis.flexible_modes);
+        let mut flags = vec![false, false];
+        for v in &eig.eigenvectors {
+            let w_end = v[n - 2];
+            let w_max = (0..n).step_by(2).map(|i| v[i]).fold(0.0_f64, |a, b| {
+                if b.abs() > a.abs() {
+                    b
+                } else {
+                    a
+                }
+            });
+            let by_max = w_end.abs() < 1e-6 * w_max.abs();
+            let s = if by_max { w_max } else { w_end };
+            vectors.push(v.iter().map(|t| t / s).collect());
+            flags.push(by_max);
+        }
+        for (r, v) in vectors.iter().enumerate() {
+            let lambda = if r < 2 {
+                0.0
+            } else {
+                eig.eigenvalues[r - 2].max(0.0)
+            };
+            let omega = lambda.sqrt();
+            let (bending_moment, shear_force) = modal_loads(&beam, v, lambda);
+            let deflection: Vec<f64> = v.iter().step_by(2).copied().collect();
+            modes.push(DryMode {
+                index: r,
+                kind: match r {
+                    0 => ModeKind::Heave,
+                    1 => ModeKind::Pitch,
+                    _ => ModeKind::Flexible,
+                },
+                nodes: if r < 2 {
+                    0
+                } else {
+                    zero_crossings(&deflection)
+                },
+                omega,
+                frequency_hz: omega / (2.0 * std::f64::consts::PI),
+                generalized_mass: m.bilinear(v, v),
+                above_shear_cutoff: shear_cutoff.is_some_and(|c| omega > c),
+                normalised_by_maximum: flags[r],
+                rotation: v.iter().skip(1).step_by(2).copied().collect(),
+                deflection,
+                bending_moment,
+                shear_force,
+            });
+        }
+        Ok(DryModes {
+            beam,
+            modes,
+            vectors,
+            total_mass,
+            centre_of_gravity: x_g,
+            shear_cutoff,
+            factorisations: eig.factorisations,
+        })
+    }
+
+    /// Node positions, m from the AP.
+    pub fn x(&self) -> &[f64] {
+        self.beam.mesh.nodes()
+    }
+
+    /// ψ_r(x) from the finite-element interpolation.
+    pub fn deflection_at(&self, r: usize, x: f64) -> f64 {
+        self.interpolate(r, x, |s, xi| s.deflection(xi))
+    }
+
+    /// dψ_r/dx at x from the finite-element interpolation (includes shear).
+    pub fn slope_at(&self, r: usize, x: f64) -> f64 {
+        self.interpolate(r, x, |s, xi| s.slope(xi))
+    }
+
+    /// Θ_r(x), the bending rotation, from the interpolation.
+    pub fn rotation_at(&self, r: usize, x: f64) -> f64 {
+        self.interpolate(r, x, |s, xi| s.rotation(xi))
+    }
+
+    fn interpolate(
+        &self,
+        r: usize,
+        x: f64,
+        f: impl Fn(&super::element::ShapeFunctions, f64) -> [f64; 4],
+    ) -> f64 {
+        let (e, xi) = self.beam.mesh.locate(x);
+        let u = self.beam.element_dofs(e, &self.vectors[r]);
+        let n = f(&self.beam.elements[e].shape, xi);
+        (0..4).map(|i| n[i] * u[i]).sum()
+    }
+}
+
+/// Bending moment (hogging +) and shear at the nodes from element equilibrium.
+fn modal_loads(beam: &Beam, v: &[f64], lambda: f64) -> (Vec<f64>, Vec<f64>) {
+    let nn = beam.mesh.nodes().len();
+    let mut moment = vec![0.0; nn];
+    let mut shear = vec![0.0; nn];
+    let mut weight = vec![0.0; nn];
+    for (e, el) in beam.elements.iter().enumerate() {
+        let u = beam.element_dofs(e, v);
+        let f: Vec<f64> = (0..4)
+            .map(|i| {
+                (0..4)
+                    .map(|j| (el.stiffness[i][j] - lambda * el.mass[i][j]) * u[j])
+                    .sum()
+            })
+            .collect();
+        // Aft end: Q = −f₀, EIΘ' = −f₁ → M_hog = +f₁. Forward end: Q = f₂, M_hog = −f₃.
+        shear[e] += -f[0];
+        moment[e] += f[1];
+        shear[e + 1] += f[2];
+        moment[e + 1] += -f[3];
+        weight[e] += 1.0;
+        weight[e + 1] += 1.0;
+    }
+    for i in 0..nn {
+        moment[i] /= weight[i];
+        shear[i] /= weight[i];
+    }
+    (moment, shear)
+}
+
+/// Sign changes of the deflection, ignoring values below 1e-9 of the largest.
+fn zero_crossings(w: &[f64]) -> usize {
+    let big = w.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+    let mut last = 0.0;
+    let mut count = 0;
+    for &v in w {
+        if v.abs() <= 1e-9 * big {
+            continue;
+        }
+        if last != 0.0 && (v > 0.0) != (last > 0.0) {
+            count += 1;
+        }
+        last = v;
+    }
+    count
+}
+
+/// min over stations with I_y > 0 of √(kGA/I_y).
+fn shear_cutoff(s: &Structure) -> Option<f64> {
+    let kga = s.shear_stiffness.values();
+    s.rotary_inertia_per_length
+        .values()
+        .iter()
+        .zip(kga)
+        .filter(|(i, _)| **i > 0.0)
+        .map(|(i, k)| (k / i).sqrt())
+        .reduce(f64::min)
+}

@@ -1,0 +1,16 @@
+//! The one set of sign and unit conventions (THEORY.md §1), printed in the
+//! header of every output file.
+
+/// Conventions of THEORY.md §1, as printed in every output file.
+pub const CONVENTIONS: &str = "SI units (m, kg, s, N, rad). Axes: x forward (bow at largest x), y to port, z up, \
+z = 0 calm waterline; stations and node positions x are measured from the aft perpendicular (AP). \
+Time dependence exp(+i omega t), physical value = Re{.}; omega is the encounter frequency unless named omega0. \
+Heading beta = direction the waves travel from +x (180 deg head seas, 0 deg following). \
+Modes: r = 0 heave (psi = 1), r = 1 pitch about the centre of gravity (psi proportional to x - x_G), r >= 2 flexible \
+(r = 2 two-noded); every mode normalized so psi = +1 at the forward end of the beam. \
+Pitch angle positive bow down (= -dpsi/dx times the pitch coordinate). \
+Vertical bending moment M = -EI dTheta/dx, positive in hogging. \
+Shear force Q = kGA (dw/dx - Theta): positive when the hull forward of the section pushes the part aft of it upward (+z).";
+
+/// Engine version, printed in every output file.
+pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -1,0 +1,122 @@
+//! Error types of the library. Every error that user input can cause names
+//! the file, the field path and the offending value.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// One problem with one field of an input file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    /// Dotted field path, e.g. `structure.mass_per_length[3]`.
+    pub field: String,
+    /// The offending value as written (or a short description of it).
+    pub value: String,
+    /// What was expected instead.
+    pub expected: String,
+}
+
+impl FieldError {
+    /// A field error with its path, offending value and expectation.
+    pub fn new(
+        field: impl Into<String>,
+        value: impl fmt::Display,
+        expected: impl Into<String>,
+    ) -> Self {
+        Self {
+            field: field.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        }
+    }
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}: {}", self.field, self.value, self.expected)
+    }
+}
+
+/// Errors in reading or validating a ship file.
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the ship file: {source}")]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// The operating-system error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML, has an unknown key, a missing field or a
+    /// value of the wrong type.
+    #[error("{file}:{line}: {field}: {message}")]
+    Syntax {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the offending text (0 when unknown).
+        line: usize,
+        /// Dotted field path (`(document)` for the whole file).
+        field: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// Values that parse but are physically or logically invalid; every
+    /// independent problem is listed.
+    #[error("{file}: invalid ship file:\n{}", list(.errors))]
+    Invalid {
+        /// The file.
+        file: PathBuf,
+        /// All problems found.
+        errors: Vec<FieldError>,
+    },
+}
+
+fn list(errors: &[FieldError]) -> String {
+    errors
+        .iter()
+        .map(|e| format!("  - {e}"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Errors of the finite-element beam stage.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum BeamError {
+    /// The requested number of modes exceeds what the mesh can represent.
+    #[error("{requested} flexible modes requested but the mesh of {elements} elements has only {available} flexible degrees of freedom; raise analysis.elements")]
+    TooManyModes {
+        /// Requested flexible modes.
+        requested: usize,
+        /// Elements in the mesh.
+        elements: usize,
+        /// Flexible degrees of freedom available.
+        available: usize,
+    },
+    /// The eigen-solver could not bracket or converge an eigenvalue.
+    #[error("dry-mode eigen-solver failed for flexible mode {mode}: {reason}")]
+    Eigen {
+        /// Flexible mode index (2 = two-node).
+        mode: usize,
+        /// What went wrong.
+        reason: String,
+    },
+}
+
+/// Any error of the engine.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Bad input.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// Beam stage failure.
+    #[error(transparent)]
+    Beam(#[from] BeamError),
+    /// An output file could not be written.
+    #[error("cannot write {file}: {source}")]
+    Write {
+        /// The file.
+        file: PathBuf,
+        /// The operating-system error.
+        source: std::io::Error,
+    },
+}

@@ -1,0 +1,59 @@
+//! `springing check`: a summary of a validated ship file.
+
+use crate::ship::{PiecewiseLinear, Ship};
+use std::fmt::Write;
+
+/// Summary text: principal data, total mass, x_G, extent and the range of
+/// every distribution.
+pub fn summary(ship: &Ship) -> String {
+    let s = &ship.structure;
+    let mut out = String::new();
+    let _ = writeln!(out, "{}: OK", ship.file.display());
+    let _ = writeln!(out, "ship                 {}", ship.name);
+    let _ = writeln!(out, "length_pp            {:.3} m", ship.length_pp);
+    let _ = writeln!(out, "water_density        {:.1} kg/m3", ship.water_density);
+    let _ = writeln!(out, "gravity              {:.4} m/s2", ship.gravity);
+    let _ = writeln!(
+        out,
+        "structure extent     {:.3} .. {:.3} m from AP ({:.3} m)",
+        s.start(),
+        s.end(),
+        s.end() - s.start()
+    );
+    let _ = writeln!(
+        out,
+        "total mass           {:.6e} kg ({} point masses, {:.6e} kg)",
+        s.total_mass(),
+        s.point_masses.len(),
+        s.point_masses.iter().map(|p| p.mass).sum::<f64>() + 0.0
+    );
+    let _ = writeln!(
+        out,
+        "x_G                  {:.4} m from AP",
+        s.centre_of_gravity()
+    );
+    let rows: [(&str, &PiecewiseLinear, &str); 4] = [
+        ("mass_per_length", &s.mass_per_length, "kg/m"),
+        (
+            "rotary_inertia_per_length",
+            &s.rotary_inertia_per_length,
+            "kg m",
+        ),
+        ("bending_stiffness", &s.bending_stiffness, "N m2"),
+        ("shear_stiffness", &s.shear_stiffness, "N"),
+    ];
+    for (name, d, unit) in rows {
+        let _ = writeln!(
+            out,
+            "{name:<26} min {:.6e}  max {:.6e} {unit}",
+            d.min(),
+            d.max()
+        );
+    }
+    let _ = writeln!(
+        out,
+        "analysis             {} elements, {} flexible modes",
+        ship.analysis.elements, ship.analysis.flexible_modes
+    );
+    out
+}

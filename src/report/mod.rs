@@ -1,0 +1,51 @@
+//! Last stage — human- and machine-readable outputs. Every output states
+//! the engine version, the input file and its SHA-256, and the conventions
+//! of THEORY.md §1 ([`crate::conventions::CONVENTIONS`]).
+
+pub mod check;
+pub mod modes;
+
+use crate::conventions::{CONVENTIONS, ENGINE_VERSION};
+use crate::ship::Ship;
+use sha2::{Digest, Sha256};
+
+/// Provenance of an output: engine version, input file and its hash.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Provenance {
+    /// Engine version.
+    pub engine_version: String,
+    /// Input file as given.
+    pub input_file: String,
+    /// SHA-256 of the input file's bytes (hex), or "" if it cannot be read.
+    pub input_sha256: String,
+    /// Conventions text.
+    pub conventions: String,
+}
+
+impl Provenance {
+    /// Provenance of outputs computed from `ship`.
+    pub fn of(ship: &Ship) -> Provenance {
+        let input_sha256 = std::fs::read(&ship.file)
+            .map(|bytes| {
+                Sha256::digest(bytes)
+                    .iter()
+                    .map(|b| format!("{b:02x}"))
+                    .collect()
+            })
+            .unwrap_or_default();
+        Provenance {
+            engine_version: ENGINE_VERSION.to_string(),
+            input_file: ship.file.display().to_string(),
+            input_sha256,
+            conventions: CONVENTIONS.to_string(),
+        }
+    }
+
+    /// The provenance as `# `-prefixed header lines for text outputs.
+    pub fn header(&self) -> String {
+        format!(
+            "# springing {} — input {} (sha256 {})\n# Conventions: {}\n",
+            self.engine_version, self.input_file, self.input_sha256, self.conventions
+        )
+    }
+}

@@ -1,0 +1,95 @@
+//! The ship file as written (TOML), before validation. Field names here are
+//! the file format documented in `docs/ship-format.md`; unknown keys are
+//! rejected (`deny_unknown_fields`) so that typos cannot be silently ignored.
+
+use serde::Deserialize;
+
+/// The whole ship file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipFile {
+    /// `[ship]`: principal data.
+    pub ship: ShipTable,
+    /// `[structure]`: beam property distributions.
+    pub structure: StructureTable,
+    /// `[analysis]`: discretisation settings (optional).
+    #[serde(default)]
+    pub analysis: AnalysisTable,
+}
+
+/// `[ship]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipTable {
+    /// Ship name.
+    pub name: String,
+    /// Length between perpendiculars L_pp, m.
+    pub length_pp: f64,
+    /// Water density ρ, kg/m³.
+    pub water_density: f64,
+    /// Gravitational acceleration g, m/s² (default 9.81).
+    pub gravity: Option<f64>,
+}
+
+/// `[structure]`: piecewise-linear distributions between stations.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StructureTable {
+    /// Stations, m from the AP, non-decreasing; a repeated x is a step.
+    pub x: Vec<f64>,
+    /// m(x), kg/m.
+    pub mass_per_length: Vec<f64>,
+    /// I_y(x), kg m.
+    pub rotary_inertia_per_length: Vec<f64>,
+    /// EI(x), N m².
+    pub bending_stiffness: Vec<f64>,
+    /// kGA(x), N.
+    pub shear_stiffness: Vec<f64>,
+    /// `[[structure.point_mass]]`.
+    #[serde(default)]
+    pub point_mass: Vec<PointMassTable>,
+    /// `[structure.damping]`.
+    #[serde(default)]
+    pub damping: DampingTable,
+}
+
+/// `[[structure.point_mass]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassTable {
+    /// Position, m from the AP.
+    pub x: f64,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Rotary inertia about the y axis, kg m² (default 0).
+    #[serde(default)]
+    pub rotary_inertia: f64,
+}
+
+/// `[structure.damping]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DampingTable {
+    /// ζ_r: one value for all flexible modes, or one per flexible mode.
+    pub modal_damping_ratio: Option<ScalarOrList>,
+}
+
+/// A number or a list of numbers.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum ScalarOrList {
+    /// One value for all.
+    One(f64),
+    /// One value each.
+    Many(Vec<f64>),
+}
+
+/// `[analysis]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnalysisTable {
+    /// Number of beam finite elements (default 100).
+    pub elements: Option<usize>,
+    /// Number of flexible dry modes (default 6).
+    pub flexible_modes: Option<usize>,
+}

@@ -1,0 +1,173 @@
+//! Stage 1a — the ship model: reading and validating a ship file (TOML).
+//!
+//! The file format is documented field by field in `docs/ship-format.md`.
+//! [`Ship::from_file`] reads a file, [`Ship::from_toml`] parses text; both
+//! reject unknown keys, and every validation problem is reported with its
+//! field path and offending value (several at once where independent).
+//!
+//! Depends on nothing else in the engine; every later stage takes a
+//! validated [`Ship`].
+
+mod distribution;
+mod file;
+mod validate;
+
+pub use distribution::{LinearPiece, PiecewiseLinear};
+
+use crate::error::InputError;
+use std::path::{Path, PathBuf};
+
+/// Default number of beam finite elements.
+pub const DEFAULT_ELEMENTS: usize = 100;
+/// Default number of flexible dry modes.
+pub const DEFAULT_FLEXIBLE_MODES: usize = 6;
+/// Default gravitational acceleration, m/s².
+pub const DEFAULT_GRAVITY: f64 = 9.81;
+
+/// A validated ship (SI units throughout, x from the AP).
+#[derive(Debug, Clone)]
+pub struct Ship {
+    /// The file it came from (for messages and output headers).
+    pub file: PathBuf,
+    /// Ship name.
+    pub name: String,
+    /// Length between perpendiculars L_pp, m.
+    pub length_pp: f64,
+    /// Water density ρ, kg/m³.
+    pub water_density: f64,
+    /// Gravitational acceleration g, m/s².
+    pub gravity: f64,
+    /// Beam properties.
+    pub structure: Structure,
+    /// Discretisation settings.
+    pub analysis: Analysis,
+}
+
+/// Hull-girder properties as a beam (THEORY.md §2).
+#[derive(Debug, Clone)]
+pub struct Structure {
+    /// m(x), kg/m.
+    pub mass_per_length: PiecewiseLinear,
+    /// I_y(x), rotary inertia per unit length, kg m.
+    pub rotary_inertia_per_length: PiecewiseLinear,
+    /// EI(x), N m².
+    pub bending_stiffness: PiecewiseLinear,
+    /// kGA(x), N.
+    pub shear_stiffness: PiecewiseLinear,
+    /// Concentrated masses, lumped at beam nodes.
+    pub point_masses: Vec<PointMass>,
+    /// Structural damping.
+    pub damping: ModalDamping,
+}
+
+/// A concentrated mass on the hull girder.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMass {
+    /// Position, m from the AP.
+    pub x: f64,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Rotary inertia about y, kg m².
+    pub rotary_inertia: f64,
+}
+
+/// Modal structural damping ratios ζ_r of the flexible modes (THEORY.md §2,
+/// "a modal damping ratio ζ_r per flexible mode").
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModalDamping {
+    /// The same ratio for every flexible mode.
+    Uniform(f64),
+    /// One ratio per flexible mode, two-node first.
+    PerMode(Vec<f64>),
+}
+
+impl ModalDamping {
+    /// ζ of flexible mode `flexible_index` (0 = two-node). Modes beyond a
+    /// list take its last value.
+    pub fn ratio(&self, flexible_index: usize) -> f64 {
+        match self {
+            ModalDamping::Uniform(z) => *z,
+            ModalDamping::PerMode(v) => v.get(flexible_index).or(v.last()).copied().unwrap_or(0.0),
+        }
+    }
+}
+
+/// Discretisation settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Analysis {
+    /// Number of beam finite elements requested.
+    pub elements: usize,
+    /// Number of flexible dry modes.
+    pub flexible_modes: usize,
+}
+
+impl Structure {
+    /// Aft end of the beam, m from the AP.
+    pub fn start(&self) -> f64 {
+        self.mass_per_length.start()
+    }
+
+    /// Forward end of the beam, m from the AP.
+    pub fn end(&self) -> f64 {
+        self.mass_per_length.end()
+    }
+
+    /// Total mass ∫ m dx + Σ point masses, kg.
+    pub fn total_mass(&self) -> f64 {
+        self.mass_per_length.integral() + self.point_masses.iter().map(|p| p.mass).sum::<f64>()
+    }
+
+    /// Longitudinal centre of gravity x_G, m from the AP.
+    pub fn centre_of_gravity(&self) -> f64 {
+        let moment = self.mass_per_length.first_moment()
+            + self.point_masses.iter().map(|p| p.mass * p.x).sum::<f64>();
+        moment / self.total_mass()
+    }
+}
+
+impl Ship {
+    /// Reads and validates a ship file.
+    pub fn from_file(path: &Path) -> Result<Ship, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|source| InputError::Read {
+            file: path.to_path_buf(),
+            source,
+        })?;
+        Ship::from_toml(&text, path)
+    }
+
+    /// Replaces the file's analysis settings by command-line values, checked
+    /// with the same limits as the file's fields.
+    pub fn override_analysis(
+        &mut self,
+        elements: Option<usize>,
+        flexible_modes: Option<usize>,
+    ) -> Result<(), InputError> {
+        let mut errors = Vec::new();
+        if let Some(e) = elements {
+            match validate::check_elements(e, "--elements") {
+                Ok(()) => self.analysis.elements = e,
+                Err(err) => errors.push(err),
+            }
+        }
+        if let Some(m) = flexible_modes {
+            match validate::check_flexible_modes(m, "--modes") {
+                Ok(()) => self.analysis.flexible_modes = m,
+                Err(err) => errors.push(err),
+            }
+        }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(InputError::Invalid {
+                file: self.file.clone(),
+                errors,
+            })
+        }
+    }
+
+    /// Parses and validates ship-file text; `file` names it in messages.
+    pub fn from_toml(text: &str, file: &Path) -> Result<Ship, InputError> {
+        let raw = validate::parse(text, file)?;
+        validate::validate(raw, file)
+    }
+}

@@ -1,0 +1,337 @@
+//! Parsing (with field paths in messages) and validation of a ship file.
+
+use super::file::{ScalarOrList, ShipFile};
+use super::{
+    Analysis, ModalDamping, PiecewiseLinear, PointMass, Ship, Structure, DEFAULT_ELEMENTS,
+    DEFAULT_FLEXIBLE_MODES, DEFAULT_GRAVITY,
+};
+use crate::error::{FieldError, InputError};
+use std::path::Path;
+
+/// Largest element count accepted (memory and run time stay modest).
+const MAX_ELEMENTS: usize = 20_000;
+
+/// Parses TOML into the raw file structure; syntax, type, missing-field and
+/// unknown-key errors come back with the line and the dotted field path.
+pub(super) fn parse(text: &str, file: &Path) -> Result<ShipFile, InputError> {
+    let syntax = |e: &toml::de::Error, field: String| InputError::Syntax {
+        file: file.to_path_buf(),
+        line: e
+            .span()
+            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+            .unwrap_or(0),
+        field,
+        message: e.message().trim().to_string(),
+    };
+    let de = toml::Deserializer::parse(text).map_err(|e| syntax(&e, "(document)".into()))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path.is_empty() {
+            "(document)".to_string()
+        } else {
+            path
+        };
+        syntax(e.inner(), field)
+    })
+}
+
+/// Largest number of flexible modes accepted.
+const MAX_FLEXIBLE_MODES: usize = 200;
+
+/// Element count within [1, MAX_ELEMENTS].
+pub(super) fn check_elements(elements: usize, field: &str) -> Result<(), FieldError> {
+    if (1..=MAX_ELEMENTS).contains(&elements) {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            elements,
+            format!("a number of elements from 1 to {MAX_ELEMENTS}"),
+        ))
+    }
+}
+
+/// Flexible-mode count within [1, MAX_FLEXIBLE_MODES].
+pub(super) fn check_flexible_modes(modes: usize, field: &str) -> Result<(), FieldError> {
+    if (1..=MAX_FLEXIBLE_MODES).contains(&modes) {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            modes,
+            format!("a number of flexible modes from 1 to {MAX_FLEXIBLE_MODES}"),
+        ))
+    }
+}
+
+/// Collects independent problems, then fails once with all of them.
+#[derive(Default)]
+struct Problems(Vec<FieldError>);
+
+impl Problems {
+    fn push(&mut self, field: impl Into<String>, value: impl std::fmt::Display, expected: &str) {
+        self.0.push(FieldError::new(field, value, expected));
+    }
+
+    /// Checks `value` is finite and satisfies `ok`; records a problem if not.
+    fn check(&mut self, field: &str, value: f64, ok: impl Fn(f64) -> bool, expected: &str) -> bool {
+        if !value.is_finite() {
+            self.push(field, value, "a finite number");
+            false
+        } else if !ok(value) {
+            self.push(field, value, expected);
+            false
+        } else {
+            true
+        }
+    }
+}
+
+pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
+    let mut p = Problems::default();
+
+    let s = &raw.ship;
+    if s.name.trim().is_empty() {
+        p.push("ship.name", "\"\"", "a non-empty name");
+    }
+    let length_ok = p.check(
+        "ship.length_pp",
+        s.length_pp,
+        |v| v > 0.0,
+        "a positive length in m",
+    );
+    p.check(
+        "ship.water_density",
+        s.water_density,
+        |v| (500.0..=2000.0).contains(&v),
+        "a density in kg/m3 between 500 and 2000 (fresh water 1000, sea water 1025)",
+    );
+    let gravity = s.gravity.unwrap_or(DEFAULT_GRAVITY);
+    p.check(
+        "ship.gravity",
+        gravity,
+        |v| (1.0..=30.0).contains(&v),
+        "an acceleration in m/s2 between 1 and 30",
+    );
+
+    let st = &raw.structure;
+    let n = st.x.len();
+    let columns: [(&str, &Vec<f64>); 4] = [
+        ("mass_per_length", &st.mass_per_length),
+        ("rotary_inertia_per_length", &st.rotary_inertia_per_length),
+        ("bending_stiffness", &st.bending_stiffness),
+        ("shear_stiffness", &st.shear_stiffness),
+    ];
+    let mut shape_ok = true;
+    if n < 2 {
+        p.push(
+            "structure.x",
+            format!("{} station(s)", n),
+            "at least two stations",
+        );
+        shape_ok = false;
+    }
+    for (name, col) in &columns {
+        if col.len() != n {
+            p.push(
+                format!("structure.{name}"),
+                format!("{} values", col.len()),
+                &format!("as many values as structure.x ({n})"),
+            );
+            shape_ok = false;
+        }
+    }
+
+    // Stations: finite, inside [0, L_pp], non-decreasing, at most doubled.
+    let tol = 1e-9 * s.length_pp.abs().max(1.0);
+    let mut x_ok = n >= 2;
+    for (i, &x) in st.x.iter().enumerate() {
+        let field = format!("structure.x[{i}]");
+        if !x.is_finite() {
+            p.push(field, x, "a finite station position in m from the AP");
+            x_ok = false;
+        } else if length_ok && (x < -tol || x > s.length_pp + tol) {
+            p.push(
+                field,
+                x,
+                &format!("a station inside [0, length_pp = {}] m", s.length_pp),
+            );
+            x_ok = false;
+        } else if i > 0 && x < st.x[i - 1] {
+            p.push(
+                field,
+                x,
+                &format!("stations non-decreasing (previous is {})", st.x[i - 1]),
+            );
+            x_ok = false;
+        } else if i > 1 && x == st.x[i - 1] && x == st.x[i - 2] {
+            p.push(
+                field,
+                x,
+                "at most two equal stations (a step has a left and a right value)",
+            );
+            x_ok = false;
+        }
+    }
+    if x_ok && st.x[n - 1] - st.x[0] <= tol {
+        p.push(
+            "structure.x",
+            format!("[{} .. {}]", st.x[0], st.x[n - 1]),
+            "stations spanning a positive length",
+        );
+        x_ok = false;
+    }
+
+    let nonneg = |v: f64| v >= 0.0;
+    let pos = |v: f64| v > 0.0;
+    let checks: [(&str, &Vec<f64>, &dyn Fn(f64) -> bool, &str); 4] = [
+        (
+            "mass_per_length",
+            &st.mass_per_length,
+            &nonneg,
+            "a mass per length >= 0 in kg/m",
+        ),
+        (
+            "rotary_inertia_per_length",
+            &st.rotary_inertia_per_length,
+            &nonneg,
+            "a rotary inertia per length >= 0 in kg m",
+        ),
+        (
+            "bending_stiffness",
+            &st.bending_stiffness,
+            &pos,
+            "a bending stiffness EI > 0 in N m2",
+        ),
+        (
+            "shear_stiffness",
+            &st.shear_stiffness,
+            &pos,
+            "a shear stiffness kGA > 0 in N",
+        ),
+    ];
+    let mut values_ok = true;
+    for (name, col, ok, expected) in checks {
+        for (i, &v) in col.iter().enumerate() {
+            values_ok &= p.check(&format!("structure.{name}[{i}]"), v, ok, expected);
+        }
+    }
+
+    let (x0, x1) = if x_ok {
+        (st.x[0], st.x[n - 1])
+    } else {
+        (f64::NAN, f64::NAN)
+    };
+    let mut point_masses = Vec::with_capacity(st.point_mass.len());
+    for (i, pm) in st.point_mass.iter().enumerate() {
+        let base = format!("structure.point_mass[{i}]");
+        let a = p.check(
+            &format!("{base}.x"),
+            pm.x,
+            |v| !x_ok || (v >= x0 - tol && v <= x1 + tol),
+            &format!("a position inside the structure stations [{x0}, {x1}] m"),
+        );
+        let b = p.check(
+            &format!("{base}.mass"),
+            pm.mass,
+            nonneg,
+            "a mass >= 0 in kg",
+        );
+        let c = p.check(
+            &format!("{base}.rotary_inertia"),
+            pm.rotary_inertia,
+            nonneg,
+            "a rotary inertia >= 0 in kg m2",
+        );
+        if a && b && c {
+            point_masses.push(PointMass {
+                x: pm.x.clamp(x0, x1),
+                mass: pm.mass,
+                rotary_inertia: pm.rotary_inertia,
+            });
+        }
+    }
+
+    let elements = raw.analysis.elements.unwrap_or(DEFAULT_ELEMENTS);
+    if let Err(e) = check_elements(elements, "analysis.elements") {
+        p.0.push(e);
+    }
+    let flexible_modes = raw
+        .analysis
+        .flexible_modes
+        .unwrap_or(DEFAULT_FLEXIBLE_MODES);
+    if let Err(e) = check_flexible_modes(flexible_modes, "analysis.flexible_modes") {
+        p.0.push(e);
+    }
+
+    let damping = match &st.damping.modal_damping_ratio {
+        None => ModalDamping::Uniform(0.0),
+        Some(ScalarOrList::One(z)) => {
+            p.check(
+                "structure.damping.modal_damping_ratio",
+                *z,
+                |v| (0.0..1.0).contains(&v),
+                "a damping ratio in [0, 1)",
+            );
+            ModalDamping::Uniform(*z)
+        }
+        Some(ScalarOrList::Many(list)) => {
+            if list.len() < flexible_modes {
+                p.push(
+                    "structure.damping.modal_damping_ratio",
+                    format!("{} values", list.len()),
+                    &format!("one ratio per flexible mode ({flexible_modes}) or a single number"),
+                );
+            }
+            for (i, &z) in list.iter().enumerate() {
+                p.check(
+                    &format!("structure.damping.modal_damping_ratio[{i}]"),
+                    z,
+                    |v| (0.0..1.0).contains(&v),
+                    "a damping ratio in [0, 1)",
+                );
+            }
+            ModalDamping::PerMode(list.clone())
+        }
+    };
+
+    if shape_ok && x_ok && values_ok {
+        let total = PiecewiseLinear::new(st.x.clone(), st.mass_per_length.clone()).integral()
+            + point_masses.iter().map(|q| q.mass).sum::<f64>();
+        if total <= 0.0 {
+            p.push(
+                "structure.mass_per_length",
+                "all zero",
+                "a positive total mass (distributed plus point masses)",
+            );
+        }
+    }
+
+    if !p.0.is_empty() {
+        return Err(InputError::Invalid {
+            file: file.to_path_buf(),
+            errors: p.0,
+        });
+    }
+
+    let dist = |v: &Vec<f64>| PiecewiseLinear::new(st.x.clone(), v.clone());
+    Ok(Ship {
+        file: file.to_path_buf(),
+        name: s.name.clone(),
+        length_pp: s.length_pp,
+        water_density: s.water_density,
+        gravity,
+        structure: Structure {
+            mass_per_length: dist(&st.mass_per_length),
+            rotary_inertia_per_length: dist(&st.rotary_inertia_per_length),
+            bending_stiffness: dist(&st.bending_stiffness),
+            shear_stiffness: dist(&st.shear_stiffness),
+            point_masses,
+            damping,
+        },
+        analysis: Analysis {
+            elements,
+            flexible_modes,
+        },
+    })
+}
