@@ -1,14 +1,20 @@
 //! Global stiffness K and consistent mass M of the free–free hull girder
-//! (THEORY.md §2, "Finite elements"), banded in the ordering
-//! (w₀, φ₀, w₁, φ₁, …); point masses lumped at their nodes.
+//! (THEORY.md §2, "Finite elements"), banded; point masses lumped at their
+//! nodes.
+//!
+//! Global ordering: node i has w at `5i` and φ at `5i + 1`; the three
+//! internal (bubble) DOFs of element e are `5e + 2 … 5e + 4`, so element e
+//! occupies the contiguous block `5e … 5e + 6` and the half-bandwidth is 6.
 
 use super::banded::SymmetricBanded;
-use super::element::TimoshenkoElement;
+use super::element::{ElementVector, TimoshenkoElement, ELEMENT_DOFS};
 use super::mesh::Mesh;
 use crate::ship::Structure;
 
-/// Half-bandwidth of the assembled matrices (two DOFs per node).
-pub const BANDWIDTH: usize = 3;
+/// Global DOFs added per element (one node plus three internal DOFs).
+pub const DOFS_PER_ELEMENT: usize = 5;
+/// Half-bandwidth of the assembled matrices.
+pub const BANDWIDTH: usize = ELEMENT_DOFS - 1;
 
 /// The discretised beam: mesh, elements and global matrices.
 #[derive(Debug, Clone)]
@@ -27,7 +33,7 @@ impl Beam {
     /// Discretises `structure` with about `elements` elements.
     pub fn new(structure: &Structure, elements: usize) -> Beam {
         let mesh = Mesh::new(structure, elements);
-        let n = 2 * mesh.nodes().len();
+        let n = DOFS_PER_ELEMENT * mesh.element_count() + 2;
         let mut stiffness = SymmetricBanded::zeros(n, BANDWIDTH);
         let mut mass = SymmetricBanded::zeros(n, BANDWIDTH);
         let elements: Vec<TimoshenkoElement> = (0..mesh.element_count())
@@ -37,17 +43,18 @@ impl Beam {
             })
             .collect();
         for (e, el) in elements.iter().enumerate() {
-            for i in 0..4 {
+            let base = DOFS_PER_ELEMENT * e;
+            for i in 0..ELEMENT_DOFS {
                 for j in 0..=i {
-                    stiffness.add(2 * e + i, 2 * e + j, el.stiffness[i][j]);
-                    mass.add(2 * e + i, 2 * e + j, el.mass[i][j]);
+                    stiffness.add(base + i, base + j, el.stiffness[i][j]);
+                    mass.add(base + i, base + j, el.mass[i][j]);
                 }
             }
         }
         for p in &structure.point_masses {
             let node = mesh.nearest_node(p.x);
-            mass.add(2 * node, 2 * node, p.mass);
-            mass.add(2 * node + 1, 2 * node + 1, p.rotary_inertia);
+            mass.add(Self::w_dof(node), Self::w_dof(node), p.mass);
+            mass.add(Self::phi_dof(node), Self::phi_dof(node), p.rotary_inertia);
         }
         Beam {
             mesh,
@@ -57,13 +64,49 @@ impl Beam {
         }
     }
 
+    /// Global index of the deflection w at node `i`.
+    pub fn w_dof(i: usize) -> usize {
+        DOFS_PER_ELEMENT * i
+    }
+
+    /// Global index of the rotation φ at node `i`.
+    pub fn phi_dof(i: usize) -> usize {
+        DOFS_PER_ELEMENT * i + 1
+    }
+
     /// Number of degrees of freedom.
     pub fn dofs(&self) -> usize {
         self.stiffness.order()
     }
 
-    /// The four element DOF values of global vector `v`.
-    pub fn element_dofs(&self, e: usize, v: &[f64]) -> [f64; 4] {
-        [v[2 * e], v[2 * e + 1], v[2 * e + 2], v[2 * e + 3]]
+    /// A global vector with w = `w(x_i)` and φ = `phi(x_i)` at every node
+    /// and zero bubbles (exact for linear w and constant φ).
+    pub fn nodal_vector(&self, w: impl Fn(f64) -> f64, phi: impl Fn(f64) -> f64) -> Vec<f64> {
+        let mut v = vec![0.0; self.dofs()];
+        for (i, &x) in self.mesh.nodes().iter().enumerate() {
+            v[Self::w_dof(i)] = w(x);
+            v[Self::phi_dof(i)] = phi(x);
+        }
+        v
+    }
+
+    /// Deflections w at the nodes of global vector `v`.
+    pub fn nodal_deflections(&self, v: &[f64]) -> Vec<f64> {
+        (0..self.mesh.nodes().len())
+            .map(|i| v[Self::w_dof(i)])
+            .collect()
+    }
+
+    /// Rotations φ at the nodes of global vector `v`.
+    pub fn nodal_rotations(&self, v: &[f64]) -> Vec<f64> {
+        (0..self.mesh.nodes().len())
+            .map(|i| v[Self::phi_dof(i)])
+            .collect()
+    }
+
+    /// The element DOF values of global vector `v`.
+    pub fn element_dofs(&self, e: usize, v: &[f64]) -> ElementVector {
+        let base = DOFS_PER_ELEMENT * e;
+        std::array::from_fn(|i| v[base + i])
     }
 }

@@ -156,8 +156,8 @@ impl BandedLdlt {
                 x[j] -= self.l[j * w + (j - k)] * x[k];
             }
         }
-        for j in 0..n {
-            x[j] /= self.d[j];
+        for (xj, dj) in x.iter_mut().zip(&self.d) {
+            *xj /= dj;
         }
         for j in (0..n).rev() {
             for i in j + 1..(j + b + 1).min(n) {

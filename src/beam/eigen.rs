@@ -138,7 +138,7 @@ impl BandedGeneralizedEigen {
                     .sum::<f64>()
                     .sqrt();
                 let size = kv.iter().map(|a| a * a).sum::<f64>().sqrt();
-                if !(residual <= 1e-8 * size) {
+                if residual.is_nan() || residual > 1e-8 * size {
                     return Err(BeamError::Eigen {
                         mode: n0 + j,
                         reason: format!(

@@ -1,106 +1,122 @@
-//! Two-node Timoshenko beam element with interdependent interpolation
-//! (THEORY.md §2, "shape functions free of shear locking").
+//! Locking-free two-node Timoshenko element with independent, mismatched
+//! interpolation: deflection w cubic, bending rotation φ quadratic
+//! (THEORY.md §2, "shape functions free of shear locking … or higher order").
 //!
-//! Degrees of freedom (w₁, φ₁, w₂, φ₂): deflection w and bending rotation φ
-//! at each node. With ξ = (x − x₁)/l, Φ = 12 EI / (kGA l²) and
-//! μ = 1/(1 + Φ), the interpolation solves the homogeneous static Timoshenko
-//! equations exactly for uniform properties (Friedman & Kosmatka 1993):
+//! Because w' and φ are polynomials of the same degree, the Kirchhoff
+//! constraint γ = w' − φ = 0 is exactly representable and the element
+//! cannot lock however slender the beam; rigid heave and pitch are exact.
+//! Frequencies converge as h⁴ in the Euler–Bernoulli and in the
+//! shear-dominated regime alike. (The two-node interdependent-interpolation
+//! element, exact in statics, degrades to h² once the element is shorter
+//! than the shear length √(12 EI/kGA), which is the normal case for a ship
+//! hull girder; hence this choice.)
+//!
+//! Element DOFs, with ξ = (x − x₁)/l ∈ [0, 1]:
+//! `u = (w₁, φ₁, a₂, a₃, c₂, w₂, φ₂)` where a₂, a₃ are the amplitudes of
+//! the w bubbles 4ξ(1−ξ) and 8ξ(1−ξ)(1−2ξ) (m) and c₂ that of the φ bubble
+//! 4ξ(1−ξ) (rad), internal to the element:
 //!
 //! ```text
-//! w  = μ [ (2ξ³ − 3ξ² − Φξ + 1 + Φ) w₁ + l (ξ³ − (2 + Φ/2)ξ² + (1 + Φ/2)ξ) φ₁
-//!        + (−2ξ³ + 3ξ² + Φξ) w₂     + l (ξ³ − (1 − Φ/2)ξ² − (Φ/2)ξ) φ₂ ]
-//! φ  = μ [ (6/l)(ξ² − ξ) w₁ + (3ξ² − (4 + Φ)ξ + 1 + Φ) φ₁
-//!        − (6/l)(ξ² − ξ) w₂ + (3ξ² − (2 − Φ)ξ) φ₂ ]
-//! γ = w' − φ = (μΦ/l) [ −w₁ − (l/2) φ₁ + w₂ − (l/2) φ₂ ]   (constant)
+//! w = (1−ξ) w₁ + ξ w₂ + 4ξ(1−ξ) a₂ + 8ξ(1−ξ)(1−2ξ) a₃
+//! φ = (1−ξ) φ₁ + ξ φ₂ + 4ξ(1−ξ) c₂
 //! ```
 //!
-//! As Φ → 0 this is the cubic Hermite (Euler–Bernoulli) element, and no
-//! shear locking occurs for Φ → ∞ either. Stiffness
-//! K = ∫ (EI φ'ᵀφ' + kGA γᵀγ) dx and consistent mass
-//! M = ∫ (m NᵀN + I_y PᵀP) dx are integrated with 5-point Gauss–Legendre,
-//! exact for the linear property variation inside an element (integrand
-//! degree ≤ 7). Φ uses the element-mean EI and kGA.
+//! **Shear-rigid limit.** A shear stiffness far above the bending stiffness
+//! at the element scale acts as a penalty and destroys the conditioning of
+//! K (with kGA = 1e22 the bending part is lost to rounding). Inside an
+//! element the shear stiffness is therefore capped at
+//! [`SHEAR_RIGID_RATIO`]·EI/l²; the relative frequency change this causes
+//! is of order (l/L)²/[`SHEAR_RIGID_RATIO`] (≈1e-10 at 100 elements), far
+//! below any tolerance, and real hull girders (kGA l²/EI ≈ 1) never reach
+//! it. This is the Euler–Bernoulli limit of THEORY.md §2 made computable.
+//!
+//! Stiffness K = ∫ (EI φ'ᵀφ' + kGA γᵀγ) dx and consistent mass
+//! M = ∫ (m NᵀN + I_y PᵀP) dx by 5-point Gauss–Legendre, exact for the
+//! linear variation of the properties inside an element (degree ≤ 7).
 
 use crate::ship::Structure;
 
-/// 4×4 element matrix.
-pub type Matrix4 = [[f64; 4]; 4];
+/// DOFs of one element.
+pub const ELEMENT_DOFS: usize = 7;
+
+/// Element matrix.
+pub type ElementMatrix = [[f64; ELEMENT_DOFS]; ELEMENT_DOFS];
+
+/// Element vector.
+pub type ElementVector = [f64; ELEMENT_DOFS];
+
+/// Largest kGA l²/EI used inside an element (see the module doc).
+pub const SHEAR_RIGID_RATIO: f64 = 1e6;
 
 /// Gauss–Legendre 5-point nodes on [0, 1] and weights (sum 1).
 const GAUSS5: [(f64, f64); 5] = [
-    (0.046_910_077_030_668_0, 0.118_463_442_528_094_5),
+    (0.046_910_077_030_668, 0.118_463_442_528_094_5),
     (0.230_765_344_947_158_5, 0.239_314_335_249_683_2),
     (0.5, 0.284_444_444_444_444_4),
     (0.769_234_655_052_841_5, 0.239_314_335_249_683_2),
-    (0.953_089_922_969_332_0, 0.118_463_442_528_094_5),
+    (0.953_089_922_969_332, 0.118_463_442_528_094_5),
 ];
 
-/// The interdependent interpolation of one element.
+/// The interpolation of one element of length l.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShapeFunctions {
     /// Element length l, m.
     pub length: f64,
-    /// Shear-flexibility parameter Φ = 12 EI/(kGA l²).
-    pub phi: f64,
 }
 
 impl ShapeFunctions {
-    /// Interpolation of w at ξ: w = N·u.
-    pub fn deflection(&self, xi: f64) -> [f64; 4] {
-        let (l, p) = (self.length, self.phi);
-        let mu = 1.0 / (1.0 + p);
-        let (x2, x3) = (xi * xi, xi * xi * xi);
+    /// w = N·u at ξ.
+    pub fn deflection(&self, xi: f64) -> ElementVector {
+        let b = xi * (1.0 - xi);
         [
-            mu * (2.0 * x3 - 3.0 * x2 - p * xi + 1.0 + p),
-            mu * l * (x3 - (2.0 + 0.5 * p) * x2 + (1.0 + 0.5 * p) * xi),
-            mu * (-2.0 * x3 + 3.0 * x2 + p * xi),
-            mu * l * (x3 - (1.0 - 0.5 * p) * x2 - 0.5 * p * xi),
+            1.0 - xi,
+            0.0,
+            4.0 * b,
+            8.0 * b * (1.0 - 2.0 * xi),
+            0.0,
+            xi,
+            0.0,
         ]
     }
 
-    /// Interpolation of dw/dx at ξ.
-    pub fn slope(&self, xi: f64) -> [f64; 4] {
-        let (l, p) = (self.length, self.phi);
-        let mu = 1.0 / (1.0 + p);
-        let x2 = xi * xi;
+    /// dw/dx at ξ.
+    pub fn slope(&self, xi: f64) -> ElementVector {
+        let l = self.length;
+        // d/dξ [ξ(1−ξ)(1−2ξ)] = 1 − 6ξ + 6ξ²
         [
-            mu / l * (6.0 * x2 - 6.0 * xi - p),
-            mu * (3.0 * x2 - (4.0 + p) * xi + 1.0 + 0.5 * p),
-            mu / l * (-6.0 * x2 + 6.0 * xi + p),
-            mu * (3.0 * x2 - (2.0 - p) * xi - 0.5 * p),
+            -1.0 / l,
+            0.0,
+            4.0 * (1.0 - 2.0 * xi) / l,
+            8.0 * (1.0 - 6.0 * xi + 6.0 * xi * xi) / l,
+            0.0,
+            1.0 / l,
+            0.0,
         ]
     }
 
-    /// Interpolation of the bending rotation φ (Θ) at ξ: φ = P·u.
-    pub fn rotation(&self, xi: f64) -> [f64; 4] {
-        let (l, p) = (self.length, self.phi);
-        let mu = 1.0 / (1.0 + p);
-        let q = xi * xi - xi;
+    /// φ (Θ) = P·u at ξ.
+    pub fn rotation(&self, xi: f64) -> ElementVector {
+        [0.0, 1.0 - xi, 0.0, 0.0, 4.0 * xi * (1.0 - xi), 0.0, xi]
+    }
+
+    /// dφ/dx at ξ.
+    pub fn curvature(&self, xi: f64) -> ElementVector {
+        let l = self.length;
         [
-            6.0 * mu / l * q,
-            mu * (3.0 * xi * xi - (4.0 + p) * xi + 1.0 + p),
-            -6.0 * mu / l * q,
-            mu * (3.0 * xi * xi - (2.0 - p) * xi),
+            0.0,
+            -1.0 / l,
+            0.0,
+            0.0,
+            4.0 * (1.0 - 2.0 * xi) / l,
+            0.0,
+            1.0 / l,
         ]
     }
 
-    /// Interpolation of the curvature dφ/dx at ξ.
-    pub fn curvature(&self, xi: f64) -> [f64; 4] {
-        let (l, p) = (self.length, self.phi);
-        let mu = 1.0 / (1.0 + p);
-        [
-            6.0 * mu / (l * l) * (2.0 * xi - 1.0),
-            mu / l * (6.0 * xi - 4.0 - p),
-            -6.0 * mu / (l * l) * (2.0 * xi - 1.0),
-            mu / l * (6.0 * xi - 2.0 + p),
-        ]
-    }
-
-    /// Shear strain γ = w' − φ (constant along the element).
-    pub fn shear_strain(&self) -> [f64; 4] {
-        let (l, p) = (self.length, self.phi);
-        let c = p / (1.0 + p) / l;
-        [-c, -0.5 * c * l, c, -0.5 * c * l]
+    /// γ = w' − φ at ξ.
+    pub fn shear_strain(&self, xi: f64) -> ElementVector {
+        let (s, r) = (self.slope(xi), self.rotation(xi));
+        std::array::from_fn(|i| s[i] - r[i])
     }
 }
 
@@ -114,9 +130,9 @@ pub struct TimoshenkoElement {
     /// Interpolation.
     pub shape: ShapeFunctions,
     /// Stiffness matrix.
-    pub stiffness: Matrix4,
+    pub stiffness: ElementMatrix,
     /// Consistent mass matrix (distributed mass and rotary inertia only).
-    pub mass: Matrix4,
+    pub mass: ElementMatrix,
 }
 
 impl TimoshenkoElement {
@@ -128,26 +144,21 @@ impl TimoshenkoElement {
         let kga = structure.shear_stiffness.piece_containing(x0, x1);
         let m = structure.mass_per_length.piece_containing(x0, x1);
         let iy = structure.rotary_inertia_per_length.piece_containing(x0, x1);
+        let shape = ShapeFunctions { length: l };
         let xm = 0.5 * (x0 + x1);
-        let shape = ShapeFunctions {
-            length: l,
-            phi: 12.0 * ei.at(xm) / (kga.at(xm) * l * l),
-        };
-        let gamma = shape.shear_strain();
-        let mut stiffness = [[0.0; 4]; 4];
-        let mut mass = [[0.0; 4]; 4];
+        let shear_scale = (SHEAR_RIGID_RATIO * ei.at(xm) / (kga.at(xm) * l * l)).min(1.0);
+        let mut stiffness = [[0.0; ELEMENT_DOFS]; ELEMENT_DOFS];
+        let mut mass = [[0.0; ELEMENT_DOFS]; ELEMENT_DOFS];
         for (xi, wt) in GAUSS5 {
             let x = x0 + xi * l;
             let w = wt * l;
-            let (n, p, dp) = (
-                shape.deflection(xi),
-                shape.rotation(xi),
-                shape.curvature(xi),
-            );
-            let (ei_x, kga_x, m_x, iy_x) = (ei.at(x), kga.at(x), m.at(x), iy.at(x));
-            for i in 0..4 {
-                for j in 0..4 {
-                    stiffness[i][j] += w * (ei_x * dp[i] * dp[j] + kga_x * gamma[i] * gamma[j]);
+            let (n, p) = (shape.deflection(xi), shape.rotation(xi));
+            let (dp, g) = (shape.curvature(xi), shape.shear_strain(xi));
+            let (ei_x, kga_x) = (ei.at(x), shear_scale * kga.at(x));
+            let (m_x, iy_x) = (m.at(x), iy.at(x));
+            for i in 0..ELEMENT_DOFS {
+                for j in 0..ELEMENT_DOFS {
+                    stiffness[i][j] += w * (ei_x * dp[i] * dp[j] + kga_x * g[i] * g[j]);
                     mass[i][j] += w * (m_x * n[i] * n[j] + iy_x * p[i] * p[j]);
                 }
             }
@@ -167,14 +178,11 @@ mod tests {
     use super::*;
 
     fn shape() -> ShapeFunctions {
-        ShapeFunctions {
-            length: 2.5,
-            phi: 0.7,
-        }
+        ShapeFunctions { length: 2.5 }
     }
 
     #[test]
-    fn nodal_values_are_interpolated() {
+    fn nodal_values_are_interpolated_and_bubbles_vanish_at_nodes() {
         let s = shape();
         let (w0, w1, p0, p1) = (
             s.deflection(0.0),
@@ -182,24 +190,13 @@ mod tests {
             s.rotation(0.0),
             s.rotation(1.0),
         );
-        for i in 0..4 {
-            assert!((w0[i] - [1.0, 0.0, 0.0, 0.0][i]).abs() < 1e-14);
-            assert!((w1[i] - [0.0, 0.0, 1.0, 0.0][i]).abs() < 1e-14);
-            assert!((p0[i] - [0.0, 1.0, 0.0, 0.0][i]).abs() < 1e-14);
-            assert!((p1[i] - [0.0, 0.0, 0.0, 1.0][i]).abs() < 1e-14);
-        }
-    }
-
-    #[test]
-    fn shear_strain_is_slope_minus_rotation_everywhere() {
-        let s = shape();
-        let g = s.shear_strain();
-        for k in 0..=10 {
-            let xi = k as f64 / 10.0;
-            let (d, p) = (s.slope(xi), s.rotation(xi));
-            for i in 0..4 {
-                assert!((d[i] - p[i] - g[i]).abs() < 1e-13, "xi {xi} dof {i}");
-            }
+        let unit =
+            |k: usize| -> ElementVector { std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
+        for i in 0..ELEMENT_DOFS {
+            assert!((w0[i] - unit(0)[i]).abs() < 1e-14);
+            assert!((w1[i] - unit(5)[i]).abs() < 1e-14);
+            assert!((p0[i] - unit(1)[i]).abs() < 1e-14);
+            assert!((p1[i] - unit(6)[i]).abs() < 1e-14);
         }
     }
 
@@ -212,12 +209,27 @@ mod tests {
             let (wp, wm) = (s.deflection(xi + h), s.deflection(xi - h));
             let (pp, pm) = (s.rotation(xi + h), s.rotation(xi - h));
             let (d, c) = (s.slope(xi), s.curvature(xi));
-            for i in 0..4 {
+            for i in 0..ELEMENT_DOFS {
                 let fd_w = (wp[i] - wm[i]) / (2.0 * h * s.length);
                 let fd_p = (pp[i] - pm[i]) / (2.0 * h * s.length);
                 assert!((fd_w - d[i]).abs() < 1e-7, "slope dof {i}");
                 assert!((fd_p - c[i]).abs() < 1e-7, "curvature dof {i}");
             }
+        }
+    }
+
+    #[test]
+    fn kirchhoff_constraint_is_representable() {
+        // w = ξ³-like cubic with φ = w' exactly: γ ≡ 0 (no shear locking).
+        let s = shape();
+        // Choose u so that w = 8ξ(1−ξ)(1−2ξ) a₃ and φ = w' (quadratic):
+        // w'(0) = 8/l, w'(1) = 8/l, w'(½) = −4/l → φ₁ = φ₂ = 8/l, c₂ = −12/l.
+        let l = s.length;
+        let u: ElementVector = [0.0, 8.0 / l, 0.0, 1.0, -12.0 / l, 0.0, 8.0 / l];
+        for k in 0..=10 {
+            let g = s.shear_strain(k as f64 / 10.0);
+            let gamma: f64 = (0..ELEMENT_DOFS).map(|i| g[i] * u[i]).sum();
+            assert!(gamma.abs() < 1e-13, "{gamma}");
         }
     }
 }

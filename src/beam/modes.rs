@@ -8,13 +8,15 @@
 //! forward-end deflection vanishes (< 1e-6 of its largest) is scaled to a
 //! largest deflection of +1 instead, and flagged.
 //!
-//! Modal loads are recovered from element equilibrium,
-//! f_e = (K_e − ω² M_e) u_e = (−Q, −EIΘ', +Q, +EIΘ') at (aft, forward) ends,
+//! Modal loads are recovered from element equilibrium: the nodal entries of
+//! f_e = (K_e − ω² M_e) u_e are (−Q, −EIΘ') at the aft end and (+Q, +EIΘ')
+//! at the forward end (virtual work; the internal entries vanish),
 //! which is more accurate than differentiating the interpolation; values at
 //! a node are the mean of the two adjacent element ends.
 
 use super::assembly::Beam;
 use super::eigen::BandedGeneralizedEigen;
+use super::element::{ElementVector, ShapeFunctions, ELEMENT_DOFS};
 use crate::error::BeamError;
 use crate::ship::{Analysis, Structure};
 use serde::Serialize;
@@ -94,29 +96,19 @@ impl DryModes {
         }
         let (k, m) = (&beam.stiffness, &beam.mass);
         let nodes = beam.mesh.nodes();
-        let x_fwd = nodes[nodes.len() - 1];
+        let (x_aft, x_fwd) = (nodes[0], nodes[nodes.len() - 1]);
 
-        // Rigid modes, exact in the interdependent interpolation.
-        let heave: Vec<f64> = (0..n).map(|i| if i % 2 == 0 { 1.0 } else { 0.0 }).collect();
-        let raw_pitch: Vec<f64> = (0..n)
-            .map(|i| if i % 2 == 0 { nodes[i / 2] } else { 1.0 })
-            .collect();
+        // Rigid modes, exact in the element interpolation.
+        let heave = beam.nodal_vector(|_| 1.0, |_| 0.0);
+        let raw_pitch = beam.nodal_vector(|x| x, |_| 1.0);
         let total_mass = m.bilinear(&heave, &heave);
         let x_g = m.bilinear(&heave, &raw_pitch) / total_mass;
-        let arm = if x_fwd - x_g > 1e-9 * (x_fwd - nodes[0]) {
+        let arm = if x_fwd - x_g > 1e-9 * (x_fwd - x_aft) {
             x_fwd - x_g
         } else {
             1.0
         };
-        let pitch: Vec<f64> = (0..n)
-            .map(|i| {
-                if i % 2 == 0 {
-                    (nodes[i / 2] - x_g) / arm
-                } else {
-                    1.0 / arm
-                }
-            })
-            .collect();
+        let pitch = beam.nodal_vector(|x| (x - x_g) / arm, |_| 1.0 / arm);
         let null: Vec<Vec<f64>> = [&heave, &pitch]
             .iter()
             .map(|v| {
@@ -132,14 +124,12 @@ impl DryModes {
         let mut modes = Vec::with_capacity(2 + analysis.flexible_modes);
         let mut flags = vec![false, false];
         for v in &eig.eigenvectors {
-            let w_end = v[n - 2];
-            let w_max = (0..n).step_by(2).map(|i| v[i]).fold(0.0_f64, |a, b| {
-                if b.abs() > a.abs() {
-                    b
-                } else {
-                    a
-                }
-            });
+            let w = beam.nodal_deflections(v);
+            let w_end = w[w.len() - 1];
+            let w_max = w
+                .iter()
+                .copied()
+                .fold(0.0_f64, |a, b| if b.abs() > a.abs() { b } else { a });
             let by_max = w_end.abs() < 1e-6 * w_max.abs();
             let s = if by_max { w_max } else { w_end };
             vectors.push(v.iter().map(|t| t / s).collect());
@@ -153,7 +143,7 @@ impl DryModes {
             };
             let omega = lambda.sqrt();
             let (bending_moment, shear_force) = modal_loads(&beam, v, lambda);
-            let deflection: Vec<f64> = v.iter().step_by(2).copied().collect();
+            let deflection = beam.nodal_deflections(v);
             modes.push(DryMode {
                 index: r,
                 kind: match r {
@@ -171,7 +161,7 @@ impl DryModes {
                 generalized_mass: m.bilinear(v, v),
                 above_shear_cutoff: shear_cutoff.is_some_and(|c| omega > c),
                 normalised_by_maximum: flags[r],
-                rotation: v.iter().skip(1).step_by(2).copied().collect(),
+                rotation: beam.nodal_rotations(v),
                 deflection,
                 bending_moment,
                 shear_force,
@@ -212,12 +202,12 @@ impl DryModes {
         &self,
         r: usize,
         x: f64,
-        f: impl Fn(&super::element::ShapeFunctions, f64) -> [f64; 4],
+        f: impl Fn(&ShapeFunctions, f64) -> ElementVector,
     ) -> f64 {
         let (e, xi) = self.beam.mesh.locate(x);
         let u = self.beam.element_dofs(e, &self.vectors[r]);
         let n = f(&self.beam.elements[e].shape, xi);
-        (0..4).map(|i| n[i] * u[i]).sum()
+        n.iter().zip(&u).map(|(a, b)| a * b).sum()
     }
 }
 
@@ -229,18 +219,19 @@ fn modal_loads(beam: &Beam, v: &[f64], lambda: f64) -> (Vec<f64>, Vec<f64>) {
     let mut weight = vec![0.0; nn];
     for (e, el) in beam.elements.iter().enumerate() {
         let u = beam.element_dofs(e, v);
-        let f: Vec<f64> = (0..4)
+        let f: Vec<f64> = (0..ELEMENT_DOFS)
             .map(|i| {
-                (0..4)
+                (0..ELEMENT_DOFS)
                     .map(|j| (el.stiffness[i][j] - lambda * el.mass[i][j]) * u[j])
                     .sum()
             })
             .collect();
-        // Aft end: Q = −f₀, EIΘ' = −f₁ → M_hog = +f₁. Forward end: Q = f₂, M_hog = −f₃.
+        // Aft end: Q = −f[w₁], EIΘ' = −f[φ₁], so M_hog = +f[φ₁];
+        // forward end: Q = f[w₂], M_hog = −f[φ₂].
         shear[e] += -f[0];
         moment[e] += f[1];
-        shear[e + 1] += f[2];
-        moment[e + 1] += -f[3];
+        shear[e + 1] += f[5];
+        moment[e + 1] += -f[6];
         weight[e] += 1.0;
         weight[e + 1] += 1.0;
     }

@@ -184,7 +184,8 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
 
     let nonneg = |v: f64| v >= 0.0;
     let pos = |v: f64| v > 0.0;
-    let checks: [(&str, &Vec<f64>, &dyn Fn(f64) -> bool, &str); 4] = [
+    type Rule<'a> = (&'a str, &'a Vec<f64>, &'a dyn Fn(f64) -> bool, &'a str);
+    let checks: [Rule; 4] = [
         (
             "mass_per_length",
             &st.mass_per_length,
