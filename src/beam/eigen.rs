@@ -5,18 +5,25 @@
 //! `dstebz`/`dstein` for tridiagonal matrices, here on the band):
 //! 1. **Sturm bisection**: the number of eigenvalues below σ equals the
 //!    number of negative pivots of LDLᵀ(K − σM) ([`super::banded`]). Each
-//!    eigenvalue λ_j is bracketed and bisected to relative width 4ε; counts
-//!    are shared between brackets. This never skips or duplicates an
+//!    eigenvalue λ_j is bisected until its bracket holds it alone (Sturm
+//!    counts at the ends differ by one) and is 1e-6 wide, or, for a cluster,
+//!    to width 4ε; counts are shared between brackets. This never skips or duplicates an
 //!    eigenvalue, so the mode count is honest also above the shear cut-off
 //!    where the Timoshenko beam's second spectrum starts.
 //! 2. **Inverse iteration** at σ = λ_j with M-orthogonalisation against the
 //!    rigid modes and the eigenvectors already found, then the Rayleigh
 //!    quotient as the final eigenvalue.
 //!
-//! Cost: O(n b²) per factorisation, about 60 factorisations per eigenvalue.
+//! Cost: O(n b²) per factorisation, about 20–25 factorisations per
+//! eigenvalue, plus a few O(n b) solves.
 
 use super::banded::{BandedLdlt, SymmetricBanded};
 use crate::error::BeamError;
+
+/// Relative width to which an isolated eigenvalue is bracketed before
+/// inverse iteration takes over (each iteration then gains ≈ 5 digits
+/// for eigenvalues separated by more than 10 %).
+const BRACKET_RTOL: f64 = 1e-6;
 
 /// Eigenvalues and M-normalised eigenvectors of K v = λ M v above the
 /// null space.
@@ -69,29 +76,40 @@ impl BandedGeneralizedEigen {
             }
         }
 
-        // Shared bisection brackets: count(lo_j) ≤ n0 + j < count(hi_j).
+        // Shared bisection brackets: count(lo_j) ≤ n0 + j < count(up_j),
+        // with the Sturm counts at both ends kept to detect isolation.
+        let c_hi = sturm(hi);
         let mut lo = vec![0.0_f64; count];
         let mut up = vec![hi; count];
+        let mut c_lo = vec![n0; count];
+        let mut c_up = vec![c_hi; count];
         for j in 0..count {
-            let target = n0 + j;
             let mut iterations = 0;
-            while up[j] - lo[j] > 4.0 * f64::EPSILON * up[j] {
-                let mid = 0.5 * (lo[j] + up[j]);
-                if mid <= lo[j] || mid >= up[j] {
+            loop {
+                let width = up[j] - lo[j];
+                let isolated = c_up[j] - c_lo[j] == 1;
+                if (isolated && width <= BRACKET_RTOL * up[j])
+                    || width <= 4.0 * f64::EPSILON * up[j]
+                {
                     break;
                 }
+                let mid = 0.5 * (lo[j] + up[j]);
                 let c = sturm(mid);
                 for t in j..count {
                     if c <= n0 + t {
-                        lo[t] = lo[t].max(mid);
-                    } else {
-                        up[t] = up[t].min(mid);
+                        if mid > lo[t] {
+                            lo[t] = mid;
+                            c_lo[t] = c;
+                        }
+                    } else if mid < up[t] {
+                        up[t] = mid;
+                        c_up[t] = c;
                     }
                 }
                 iterations += 1;
                 if iterations > 400 {
                     return Err(BeamError::Eigen {
-                        mode: target,
+                        mode: n0 + j,
                         reason: "bisection did not converge".into(),
                     });
                 }

@@ -26,11 +26,27 @@ pub(super) fn parse(text: &str, file: &Path) -> Result<ShipFile, InputError> {
     let de = toml::Deserializer::parse(text).map_err(|e| syntax(&e, "(document)".into()))?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." || path.is_empty() {
-            "(document)".to_string()
+        let mut field = if path == "." || path.is_empty() {
+            String::new()
         } else {
             path
         };
+        // "missing field `x`" names the table; name the field itself.
+        if let Some(name) = e
+            .inner()
+            .message()
+            .strip_prefix("missing field `")
+            .and_then(|rest| rest.split('`').next())
+        {
+            field = if field.is_empty() {
+                name.to_string()
+            } else {
+                format!("{field}.{name}")
+            };
+        }
+        if field.is_empty() {
+            field = "(document)".to_string();
+        }
         syntax(e.inner(), field)
     })
 }
@@ -143,7 +159,7 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
     }
 
     // Stations: finite, inside [0, L_pp], non-decreasing, at most doubled.
-    let tol = 1e-9 * s.length_pp.abs().max(1.0);
+    let tol = if length_ok { 1e-9 * s.length_pp } else { 1e-9 };
     let mut x_ok = n >= 2;
     for (i, &x) in st.x.iter().enumerate() {
         let field = format!("structure.x[{i}]");
@@ -246,7 +262,9 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         );
         if a && b && c {
             point_masses.push(PointMass {
-                x: pm.x.clamp(x0, x1),
+                // Within tolerance of an end: snap onto it (only reached
+                // when the stations are valid, so x0 ≤ x1 are finite).
+                x: if x_ok { pm.x.max(x0).min(x1) } else { pm.x },
                 mass: pm.mass,
                 rotary_inertia: pm.rotary_inertia,
             });
