@@ -18,6 +18,7 @@ pub mod beam;
 pub mod conventions;
 pub mod error;
 pub mod report;
+pub mod sections;
 pub mod ship;
 
 pub use error::{BeamError, Error, FieldError, InputError};

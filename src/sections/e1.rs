@@ -1,0 +1,139 @@
+//! The complex exponential integral, exponentially scaled: e^z E1(z).
+//!
+//! E1(z) = ∫_z^∞ e^{−t}/t dt with the principal branch (cut along the
+//! negative real axis). The free-surface Green function needs it in the
+//! left half-plane, where E1 itself overflows but e^z E1(z) ~ 1/z stays
+//! tame, hence the scaling. On the cut the value is the limit **from
+//! above**, E1(−x + i0) = −Ei(x) − iπ; for Im z < 0 the reflection
+//! E1(z̄) = conj E1(z) is used.
+//!
+//! Regions (Im z ≥ 0), each used where it is accurate to ≈1e-15:
+//! - |z| ≥ 40: asymptotic series e^z E1(z) ~ Σ (−1)ⁿ n!/z^{n+1}, truncated
+//!   at its smallest term (≤ e^{−40}; valid for |arg z| < 3π/2, so also on
+//!   the cut, where the omitted −iπe^z is below 1e-17 of the value);
+//! - |z| < 2, or near the negative real axis (|z| + Re z ≤ 6): the power
+//!   series E1(z) = −γ − ln z − Σ_{n≥1} (−z)ⁿ/(n·n!) (A&S 5.1.11), whose
+//!   terms there hardly cancel;
+//! - elsewhere: the continued fraction
+//!   e^z E1(z) = 1/(z + 1 − 1²/(z + 3 − 2²/(z + 5 − …))) (A&S 5.1.22,
+//!   even contraction), evaluated by the modified Lentz method.
+//!
+//! Tested against a 40-digit mpmath table (`tests/data/exp_e1_mpmath.csv`)
+//! and Abramowitz & Stegun Table 5.1.
+
+use num_complex::Complex64;
+
+/// Euler–Mascheroni constant γ.
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// e^z E1(z), principal branch, limit from above on the negative real axis.
+pub fn exp_e1(z: Complex64) -> Complex64 {
+    if z.im < 0.0 {
+        return exp_e1(z.conj()).conj();
+    }
+    let r = z.norm();
+    if r == 0.0 {
+        return Complex64::new(f64::INFINITY, 0.0);
+    }
+    if r >= 40.0 {
+        asymptotic(z)
+    } else if r < 2.0 || r + z.re <= 6.0 {
+        series(z) * z.exp()
+    } else {
+        continued_fraction(z)
+    }
+}
+
+/// E1(z) itself (overflows for Re z ≪ 0; prefer [`exp_e1`]).
+pub fn e1(z: Complex64) -> Complex64 {
+    exp_e1(z) * (-z).exp()
+}
+
+fn series(z: Complex64) -> Complex64 {
+    // ln z with the branch from above on the cut: Im ln z = π there.
+    let mut log = z.ln();
+    if z.im == 0.0 && z.re < 0.0 {
+        log.im = std::f64::consts::PI;
+    }
+    let mut sum = Complex64::new(0.0, 0.0);
+    let mut power = Complex64::new(1.0, 0.0); // (−z)ⁿ/n!
+    for n in 1..200 {
+        power *= -z / n as f64;
+        let term = power / n as f64;
+        sum += term;
+        if term.norm() <= 1e-17 * sum.norm() {
+            break;
+        }
+    }
+    -EULER_GAMMA - log - sum
+}
+
+fn continued_fraction(z: Complex64) -> Complex64 {
+    // Lentz for b0 + a1/(b1 + a2/(b2 + …)) with b_n = z + 2n + 1,
+    // a_{n+1} = −(n+1)², giving 1/(e^z E1) = z + 1 − 1/(z + 3 − 4/(…)).
+    let tiny = 1e-300;
+    let mut f = z + 1.0;
+    if f.norm() == 0.0 {
+        f = Complex64::new(tiny, 0.0);
+    }
+    let mut c = f;
+    let mut d = Complex64::new(0.0, 0.0);
+    for n in 1..20_000 {
+        let a = -((n * n) as f64);
+        let b = z + (2 * n + 1) as f64;
+        d = b + a * d;
+        if d.norm() == 0.0 {
+            d = Complex64::new(tiny, 0.0);
+        }
+        c = b + a / c;
+        if c.norm() == 0.0 {
+            c = Complex64::new(tiny, 0.0);
+        }
+        d = d.inv();
+        let delta = c * d;
+        f *= delta;
+        if (delta - 1.0).norm() < 1e-16 {
+            break;
+        }
+    }
+    f.inv()
+}
+
+fn asymptotic(z: Complex64) -> Complex64 {
+    let mut term = z.inv();
+    let mut sum = term;
+    for n in 1..60 {
+        let next = -term * (n as f64) / z;
+        if next.norm() > term.norm() {
+            break;
+        }
+        term = next;
+        sum += term;
+        if term.norm() < 1e-17 * sum.norm() {
+            break;
+        }
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn abramowitz_stegun_table_5_1() {
+        // A&S Table 5.1: E1(0.5) = 0.5597735948, E1(1) = 0.2193839344,
+        // E1(2) = 0.04890051071 (10 significant digits).
+        for (x, v) in [
+            (0.5, 0.559_773_594_8),
+            (1.0, 0.219_383_934_4),
+            (2.0, 0.048_900_510_71),
+        ] {
+            let got = e1(Complex64::new(x, 0.0));
+            assert!(
+                (got.re - v).abs() < 1e-9 * v && got.im.abs() < 1e-15,
+                "{x}: {got}"
+            );
+        }
+    }
+}

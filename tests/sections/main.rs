@@ -1,0 +1,3 @@
+//! Tests of the section-hydrodynamics stage (`src/sections`).
+
+mod e1;
