@@ -9,3 +9,5 @@
 
 pub mod e1;
 pub mod green;
+pub mod panel;
+pub mod radiation;

@@ -1,3 +1,4 @@
 //! Tests of the section-hydrodynamics stage (`src/sections`).
 
 mod e1;
+mod radiation;
