@@ -9,7 +9,10 @@
 //! see `ARCHITECTURE.md`):
 //!
 //! 1. [`ship`] — ship file (TOML) → validated [`ship::Ship`];
-//! 2. [`beam`] — Timoshenko finite elements → [`beam::DryModes`].
+//! 2. [`beam`] — Timoshenko finite elements → [`beam::DryModes`];
+//! 3. [`sections`] — 2-D section hydrodynamics (in progress: E1, the
+//!    free-surface Green function, plain close-fit heave radiation);
+//! 4. [`report`] — tables, JSON (and later CSV, SVG, `summary.md`).
 //!
 //! Conventions (THEORY.md §1) are in [`conventions`] and printed in every
 //! output file.
@@ -17,6 +20,7 @@
 pub mod beam;
 pub mod conventions;
 pub mod error;
+pub mod quadrature;
 pub mod report;
 pub mod sections;
 pub mod ship;

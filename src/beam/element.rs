@@ -34,6 +34,7 @@
 //! M = ∫ (m NᵀN + I_y PᵀP) dx by 5-point Gauss–Legendre, exact for the
 //! linear variation of the properties inside an element (degree ≤ 7).
 
+use crate::quadrature::GAUSS5;
 use crate::ship::Structure;
 
 /// DOFs of one element.
@@ -47,15 +48,6 @@ pub type ElementVector = [f64; ELEMENT_DOFS];
 
 /// Largest kGA l²/EI used inside an element (see the module doc).
 pub const SHEAR_RIGID_RATIO: f64 = 1e6;
-
-/// Gauss–Legendre 5-point nodes on [0, 1] and weights (sum 1).
-const GAUSS5: [(f64, f64); 5] = [
-    (0.046_910_077_030_668, 0.118_463_442_528_094_5),
-    (0.230_765_344_947_158_5, 0.239_314_335_249_683_2),
-    (0.5, 0.284_444_444_444_444_4),
-    (0.769_234_655_052_841_5, 0.239_314_335_249_683_2),
-    (0.953_089_922_969_332, 0.118_463_442_528_094_5),
-];
 
 /// The interpolation of one element of length l.
 #[derive(Debug, Clone, Copy, PartialEq)]

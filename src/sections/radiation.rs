@@ -19,20 +19,9 @@
 
 use super::green::pulsating_source;
 use super::panel::Panel;
+use crate::quadrature::GAUSS8;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
-
-/// Gauss–Legendre 8-point nodes on [0, 1] and weights (sum 1).
-const GAUSS8: [(f64, f64); 8] = [
-    (0.019_855_071_751_231_9, 0.050_614_268_145_188_1),
-    (0.101_666_761_293_186_6, 0.111_190_517_226_687_2),
-    (0.237_233_795_041_835_5, 0.156_853_322_938_943_6),
-    (0.408_282_678_752_175_1, 0.181_341_891_689_181_0),
-    (0.591_717_321_247_824_9, 0.181_341_891_689_181_0),
-    (0.762_766_204_958_164_5, 0.156_853_322_938_943_6),
-    (0.898_333_238_706_813_4, 0.111_190_517_226_687_2),
-    (0.980_144_928_248_768_1, 0.050_614_268_145_188_1),
-];
 
 /// Sectional heave coefficients at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
