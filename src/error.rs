@@ -102,6 +102,21 @@ pub enum BeamError {
     },
 }
 
+/// Errors of the section-hydrodynamics stage.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SectionError {
+    /// The boundary-element system could not be solved.
+    #[error(
+        "section boundary-element system is singular at omega = {omega} rad/s ({panels} panels)"
+    )]
+    SingularSystem {
+        /// Frequency, rad/s.
+        omega: f64,
+        /// Panels on the half contour.
+        panels: usize,
+    },
+}
+
 /// Any error of the engine.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -111,6 +126,9 @@ pub enum Error {
     /// Beam stage failure.
     #[error(transparent)]
     Beam(#[from] BeamError),
+    /// Section stage failure.
+    #[error(transparent)]
+    Section(#[from] SectionError),
     /// An output file could not be written.
     #[error("cannot write {file}: {source}")]
     Write {

@@ -25,4 +25,4 @@ pub mod report;
 pub mod sections;
 pub mod ship;
 
-pub use error::{BeamError, Error, FieldError, InputError};
+pub use error::{BeamError, Error, FieldError, InputError, SectionError};

@@ -19,6 +19,7 @@
 
 use super::green::pulsating_source;
 use super::panel::Panel;
+use crate::error::SectionError;
 use crate::quadrature::GAUSS8;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
@@ -50,7 +51,7 @@ pub fn heave_radiation(
     omega: f64,
     gravity: f64,
     density: f64,
-) -> HeaveCoefficients {
+) -> Result<HeaveCoefficients, SectionError> {
     let n = panels.len();
     let k = omega * omega / gravity;
     let mut matrix = DMatrix::<Complex64>::zeros(n, n);
@@ -83,7 +84,11 @@ pub fn heave_radiation(
             potential[(i, j)] = value;
         }
     }
-    let sigma = matrix.lu().solve(&rhs).unwrap_or_else(|| DVector::zeros(n));
+    let sigma = matrix
+        .lu()
+        .solve(&rhs)
+        .filter(|s| s.iter().all(|v| v.re.is_finite() && v.im.is_finite()))
+        .ok_or(SectionError::SingularSystem { omega, panels: n })?;
     let phi = &potential * &sigma;
     let mut force = Complex64::new(0.0, 0.0);
     for (i, p) in panels.iter().enumerate() {
@@ -99,12 +104,12 @@ pub fn heave_radiation(
             }
         }
     }
-    HeaveCoefficients {
+    Ok(HeaveCoefficients {
         omega,
         added_mass: coefficient.re,
         damping: -omega * coefficient.im,
         wave_amplitude_ratio: k * 2.0 * std::f64::consts::PI * far.norm(),
-    }
+    })
 }
 
 /// R = G − ln r − ln r₂ and its P-gradient.

@@ -31,7 +31,7 @@ fn energy_mismatch(c: &HeaveCoefficients) -> f64 {
 fn damping_from_pressure_equals_damping_from_radiated_energy() {
     let panels = panels_from_points(&semicircle(1.0, 80));
     for kr in [0.05, 0.2, 0.5, 1.0, 1.5, 2.0, 3.0] {
-        let c = heave_radiation(&panels, (kr * G).sqrt(), G, RHO);
+        let c = heave_radiation(&panels, (kr * G).sqrt(), G, RHO).expect("solvable");
         let e = energy_mismatch(&c);
         eprintln!("KR {kr}: a/(rho pi R^2/2) = {:.4}, b/(rho omega pi R^2/2) = {:.4}, energy mismatch {e:.2e}",
             c.added_mass / (RHO * std::f64::consts::FRAC_PI_2),
@@ -47,12 +47,8 @@ fn energy_mismatch_converges_at_first_order() {
     let e: Vec<f64> = [40, 80, 160]
         .iter()
         .map(|&n| {
-            energy_mismatch(&heave_radiation(
-                &panels_from_points(&semicircle(1.0, n)),
-                omega,
-                G,
-                RHO,
-            ))
+            let panels = panels_from_points(&semicircle(1.0, n));
+            energy_mismatch(&heave_radiation(&panels, omega, G, RHO).expect("solvable"))
         })
         .collect();
     let orders: Vec<f64> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
