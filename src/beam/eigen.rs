@@ -65,7 +65,8 @@ impl BandedGeneralizedEigen {
                 .fold(0.0, f64::max)
                 .max(f64::MIN_POSITIVE);
         let mut tries = 0;
-        while sturm(hi) < n0 + count {
+        let mut c_hi = sturm(hi);
+        while c_hi < n0 + count {
             hi *= 8.0;
             tries += 1;
             if tries > 200 || !hi.is_finite() {
@@ -74,11 +75,11 @@ impl BandedGeneralizedEigen {
                     reason: "no upper bound for the eigenvalue (mass matrix singular?)".into(),
                 });
             }
+            c_hi = sturm(hi);
         }
 
         // Shared bisection brackets: count(lo_j) ≤ n0 + j < count(up_j),
         // with the Sturm counts at both ends kept to detect isolation.
-        let c_hi = sturm(hi);
         let mut lo = vec![0.0_f64; count];
         let mut up = vec![hi; count];
         let mut c_lo = vec![n0; count];
