@@ -58,10 +58,11 @@ fn series(z: Complex64) -> Complex64 {
     let mut sum = Complex64::new(0.0, 0.0);
     let mut power = Complex64::new(1.0, 0.0); // (−z)ⁿ/n!
     for n in 1..200 {
-        power *= -z / n as f64;
-        let term = power / n as f64;
+        let inv_n = 1.0 / n as f64;
+        power *= -z * inv_n;
+        let term = power * inv_n;
         sum += term;
-        if term.norm() <= 1e-17 * sum.norm() {
+        if term.norm_sqr() <= 1e-34 * sum.norm_sqr() {
             break;
         }
     }
@@ -69,30 +70,21 @@ fn series(z: Complex64) -> Complex64 {
 }
 
 fn continued_fraction(z: Complex64) -> Complex64 {
-    // Lentz for b0 + a1/(b1 + a2/(b2 + …)) with b_n = z + 2n + 1,
-    // a_{n+1} = −(n+1)², giving 1/(e^z E1) = z + 1 − 1/(z + 3 − 4/(…)).
-    let tiny = 1e-300;
-    let mut f = z + 1.0;
-    if f.norm() == 0.0 {
-        f = Complex64::new(tiny, 0.0);
-    }
+    // Modified Lentz for b0 + a1/(b1 + a2/(b2 + …)) with b_n = z + 2n + 1,
+    // a_n = −n², giving 1/(e^z E1) = z + 1 − 1/(z + 3 − 4/(…)).
+    let tiny = Complex64::new(1e-300, 0.0);
+    let nonzero = |v: Complex64| if v.norm_sqr() == 0.0 { tiny } else { v };
+    let mut f = nonzero(z + 1.0);
     let mut c = f;
     let mut d = Complex64::new(0.0, 0.0);
     for n in 1..20_000 {
         let a = -((n * n) as f64);
         let b = z + (2 * n + 1) as f64;
-        d = b + a * d;
-        if d.norm() == 0.0 {
-            d = Complex64::new(tiny, 0.0);
-        }
-        c = b + a / c;
-        if c.norm() == 0.0 {
-            c = Complex64::new(tiny, 0.0);
-        }
-        d = d.inv();
+        d = nonzero(b + a * d).inv();
+        c = nonzero(b + a / c);
         let delta = c * d;
         f *= delta;
-        if (delta - 1.0).norm() < 1e-16 {
+        if (delta - 1.0).norm_sqr() < 1e-32 {
             break;
         }
     }
@@ -100,16 +92,20 @@ fn continued_fraction(z: Complex64) -> Complex64 {
 }
 
 fn asymptotic(z: Complex64) -> Complex64 {
-    let mut term = z.inv();
+    let inv = z.inv();
+    let mut term = inv;
     let mut sum = term;
+    let mut last = term.norm_sqr();
     for n in 1..60 {
-        let next = -term * (n as f64) / z;
-        if next.norm() > term.norm() {
+        let next = -term * (n as f64) * inv;
+        let size = next.norm_sqr();
+        if size > last {
             break;
         }
         term = next;
+        last = size;
         sum += term;
-        if term.norm() < 1e-17 * sum.norm() {
+        if size < 1e-34 * sum.norm_sqr() {
             break;
         }
     }

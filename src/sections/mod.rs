@@ -7,7 +7,11 @@
 //! - [`e1`]: complex exponential integral e^z E1(z);
 //! - [`green`]: deep-water 2-D pulsating source.
 
+pub mod coefficients;
 pub mod e1;
+pub mod geometry;
 pub mod green;
+pub mod lewis;
+pub mod multipole;
 pub mod panel;
 pub mod radiation;

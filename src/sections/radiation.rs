@@ -1,22 +1,43 @@
 //! Heave radiation of a symmetric section in deep water by the close-fit
-//! pulsating-source method (Frank 1967; THEORY.md §4), port–starboard
-//! symmetry exploited: sources σ_j on the N starboard panels and, equal,
-//! on their mirror images.
+//! pulsating-source method (Frank 1967; THEORY.md §4), with
+//! irregular-frequency removal by an interior free-surface lid and
+//! port–starboard symmetry (sources σ_j on the starboard panels and,
+//! equal, on their mirror images).
 //!
-//! Body condition at each collocation point P_i (normal n into the fluid):
-//! π σ_i + Σ_j σ_j ∂/∂n_i ∫_{j ∪ j'} G(P_i, Q) ds = n_z,i, with
-//! G = ln r + ln r₂ + R (see [`super::green`]): the two logarithms are
-//! integrated in closed form ([`super::panel`]) and the smooth remainder
-//! R = 2 ln K − 2 Re[e^w E1(w) + ln w] + 2πi e^{w̄} by Gauss–Legendre.
+//! Equations, for body collocation points P_i (normal n into the fluid) and
+//! lid collocation points P_l (z = 0 inside the section):
+//!
+//! ```text
+//! body:  π σ_i + Σ_j σ_j ∂/∂n_i ∫_{j ∪ j'} G(P_i, Q) ds = n_z,i
+//! lid:   ∂/∂z Σ_j σ_j ∫_{j ∪ j'} G(P_l, Q) ds = 0     (from below, z → 0⁻)
+//! ```
+//!
+//! The sum runs over body and lid sources. Why the lid works: every source
+//! satisfies the free-surface, radiation and depth conditions, so the
+//! exterior field is the unique exterior solution whatever the lid sources
+//! are. Without the lid, a source density whose exterior field vanishes
+//! exists exactly when the interior problem (Laplace, φ = 0 on the wetted
+//! contour by continuity, K φ = φ_z on the waterplane) has an eigenvalue:
+//! the irregular frequencies (for a box, K B/2 = (nπ/2) coth(nπT/B)).
+//! With lid sources and the interior rigid-lid condition φ_z = 0, such a
+//! null field would solve Laplace with φ = 0 on the contour and ∂φ/∂n = 0
+//! on the lid, which has only the trivial solution; so the discrete system
+//! is regular at every frequency. (The tempting lid condition φ = 0 is
+//! wrong for a source layer: its potential is continuous, so it would force
+//! φ = 0 at the waterline point of the exterior field too.)
+//!
+//! G = ln r + ln r₂ + R ([`super::green`]): both logarithms are integrated
+//! in closed form ([`super::panel`]), the remainder
+//! R = 2 ln K − 2 Re[e^w E1(w) + ln w] + 2πi e^{w̄} by 8-point Gauss.
+//! At infinite frequency (rigid lid, φ = 0 on z = 0) G = ln r − ln r₂,
+//! integrated exactly; no irregular frequencies exist there.
 //!
 //! Force for heave ζ e^{iωt}: the potential is iωζ φ, the pressure
-//! ρω²ζ φ, so a − i b/ω = −ρ ∮ φ n_z dl (THEORY §4 definition
-//! f = −(−ω² a + iω b) ζ). The far field φ → 2πi e^{Kz} e^{−iK|y|} C gives
-//! the radiated wave amplitude per unit heave amplitude |A_w| = K |2π C|.
-//!
-//! This is the *plain* method: it fails near the irregular frequencies of
-//! the interior problem (their removal is the next step of issue 3).
+//! ρω²ζφ, so a − i b/ω = −ρ ∮ φ n_z dl (THEORY §4). The far field
+//! φ → 2πi e^{Kz} e^{−iK|y|} C gives the radiated wave amplitude per unit
+//! heave amplitude on each side, |A_w| = K |2π C|.
 
+use super::geometry::SectionMesh;
 use super::green::pulsating_source;
 use super::panel::Panel;
 use crate::error::SectionError;
@@ -24,92 +45,174 @@ use crate::quadrature::GAUSS8;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-/// Sectional heave coefficients at one frequency.
+/// Frequency of a radiation problem.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HeaveCoefficients {
-    /// Frequency ω, rad/s.
-    pub omega: f64,
+pub enum Frequency {
+    /// Finite ω, rad/s (> 0).
+    Finite(f64),
+    /// ω → ∞: rigid lid, φ = 0 on z = 0.
+    Infinite,
+}
+
+/// Solution of one heave radiation problem on one mesh.
+#[derive(Debug, Clone)]
+pub struct HeaveRadiation {
+    /// Frequency solved for.
+    pub frequency: Frequency,
+    /// Source strengths: body panels, then lid panels.
+    pub sources: Vec<Complex64>,
+    /// Radiation potential φ (per unit heave velocity) at the body
+    /// collocation points.
+    pub potential: Vec<Complex64>,
     /// a(ω), kg/m.
     pub added_mass: f64,
     /// b(ω) from the pressure integral, kg/(m s).
     pub damping: f64,
-    /// |A_w| per unit heave amplitude, each side (far field).
+    /// |A_w| per unit heave amplitude, each side (far field; 0 at ω = ∞).
     pub wave_amplitude_ratio: f64,
 }
 
-/// Starboard half-contour panels from keel (y = 0) to waterline (z = 0).
-pub fn panels_from_points(points: &[[f64; 2]]) -> Vec<Panel> {
-    points
-        .windows(2)
-        .map(|w| Panel { a: w[0], b: w[1] })
-        .collect()
+impl HeaveRadiation {
+    /// Solves on `mesh` (lid panels are used at finite frequency only).
+    pub fn new(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        gravity: f64,
+        density: f64,
+    ) -> Result<HeaveRadiation, SectionError> {
+        let k = match frequency {
+            Frequency::Finite(omega) => Some(omega * omega / gravity),
+            Frequency::Infinite => None,
+        };
+        let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
+        let nb = mesh.body.len();
+        let n = nb + lid.len();
+        let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
+        let mut matrix = DMatrix::<Complex64>::zeros(n, n);
+        let mut potential = DMatrix::<Complex64>::zeros(nb, n);
+        let mut rhs = DVector::<Complex64>::zeros(n);
+        for (i, collocation) in sources.iter().enumerate() {
+            let p = collocation.midpoint();
+            let normal = collocation.normal();
+            let on_body = i < nb;
+            if on_body {
+                rhs[i] = Complex64::new(normal[1], 0.0);
+            }
+            for (j, source) in sources.iter().enumerate() {
+                let inf = influence(k, p, source, i == j);
+                if on_body {
+                    matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
+                    potential[(i, j)] = inf.value;
+                } else {
+                    matrix[(i, j)] = inf.d_dz;
+                }
+            }
+        }
+        let omega_value = match frequency {
+            Frequency::Finite(w) => w,
+            Frequency::Infinite => f64::INFINITY,
+        };
+        let sigma = matrix
+            .lu()
+            .solve(&rhs)
+            .filter(|s| s.iter().all(|v| v.re.is_finite() && v.im.is_finite()))
+            .ok_or(SectionError::SingularSystem {
+                omega: omega_value,
+                panels: nb,
+            })?;
+        let phi = &potential * &sigma;
+        let force: Complex64 = mesh
+            .body
+            .iter()
+            .zip(phi.iter())
+            .map(|(p, f)| f * p.normal()[1] * p.length())
+            .sum();
+        let coefficient = -2.0 * density * force; // a − i b/ω (both sides)
+        let (damping, wave_amplitude_ratio) = match (frequency, k) {
+            (Frequency::Finite(omega), Some(k)) => {
+                let mut far = Complex64::new(0.0, 0.0);
+                for (s, panel) in sigma.iter().zip(&sources) {
+                    for half in [**panel, panel.mirrored_in_centreplane()] {
+                        for (t, wt) in GAUSS8 {
+                            let q = half.point(t);
+                            far +=
+                                s * wt * half.length() * Complex64::new(k * q[1], k * q[0]).exp();
+                        }
+                    }
+                }
+                (
+                    -omega * coefficient.im,
+                    k * 2.0 * std::f64::consts::PI * far.norm(),
+                )
+            }
+            _ => (0.0, 0.0),
+        };
+        Ok(HeaveRadiation {
+            frequency,
+            sources: sigma.iter().copied().collect(),
+            potential: phi.iter().copied().collect(),
+            added_mass: coefficient.re,
+            damping,
+            wave_amplitude_ratio,
+        })
+    }
 }
 
-/// Solves the heave radiation problem at frequency `omega`.
-pub fn heave_radiation(
-    panels: &[Panel],
-    omega: f64,
-    gravity: f64,
-    density: f64,
-) -> Result<HeaveCoefficients, SectionError> {
-    let n = panels.len();
-    let k = omega * omega / gravity;
-    let mut matrix = DMatrix::<Complex64>::zeros(n, n);
-    let mut potential = DMatrix::<Complex64>::zeros(n, n);
-    let rhs = DVector::<Complex64>::from_iterator(
-        n,
-        panels.iter().map(|p| Complex64::new(p.normal()[1], 0.0)),
-    );
-    for (i, pi) in panels.iter().enumerate() {
-        let p = pi.midpoint();
-        let nrm = pi.normal();
-        for (j, pj) in panels.iter().enumerate() {
-            let mut value = Complex64::new(0.0, 0.0);
-            let mut dn = Complex64::new(0.0, 0.0);
-            for (source, own) in [(*pj, i == j), (pj.mirrored_in_centreplane(), false)] {
-                for log_panel in [source, source.mirrored_in_free_surface()] {
-                    let li = log_panel.log_integral(p, own && log_panel == source);
-                    value += li.value;
-                    dn += li.d_dy * nrm[0] + li.d_dz * nrm[1];
-                }
-                let l = source.length();
-                for (s, wt) in GAUSS8 {
-                    let q = source.point(s);
-                    let (rv, ry, rz) = remainder(k, p, q);
-                    value += wt * l * rv;
-                    dn += wt * l * (ry * nrm[0] + rz * nrm[1]);
-                }
-            }
-            matrix[(i, j)] = dn;
-            potential[(i, j)] = value;
+impl HeaveRadiation {
+    /// Potential φ and its gradient (∂/∂y, ∂/∂z) at any fluid point `p`
+    /// from the solved sources on `mesh` (the mesh this was solved on).
+    pub fn field_at(&self, mesh: &SectionMesh, gravity: f64, p: [f64; 2]) -> [Complex64; 3] {
+        let k = match self.frequency {
+            Frequency::Finite(omega) => Some(omega * omega / gravity),
+            Frequency::Infinite => None,
+        };
+        let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
+        let mut out = [Complex64::new(0.0, 0.0); 3];
+        for (s, panel) in self.sources.iter().zip(mesh.body.iter().chain(lid.iter())) {
+            let inf = influence(k, p, panel, false);
+            out[0] += s * inf.value;
+            out[1] += s * inf.d_dy;
+            out[2] += s * inf.d_dz;
         }
+        out
     }
-    let sigma = matrix
-        .lu()
-        .solve(&rhs)
-        .filter(|s| s.iter().all(|v| v.re.is_finite() && v.im.is_finite()))
-        .ok_or(SectionError::SingularSystem { omega, panels: n })?;
-    let phi = &potential * &sigma;
-    let mut force = Complex64::new(0.0, 0.0);
-    for (i, p) in panels.iter().enumerate() {
-        force += phi[i] * p.normal()[1] * p.length();
-    }
-    let coefficient = -2.0 * density * force; // a − i b/ω
-    let mut far = Complex64::new(0.0, 0.0);
-    for (j, pj) in panels.iter().enumerate() {
-        for source in [*pj, pj.mirrored_in_centreplane()] {
-            for (s, wt) in GAUSS8 {
-                let q = source.point(s);
-                far += sigma[j] * wt * source.length() * Complex64::new(k * q[1], k * q[0]).exp();
+}
+
+/// ∫ G over a source panel and its centreplane mirror: value and gradient
+/// at `p`; `own` when `p` is the source panel's own midpoint.
+struct Influence {
+    value: Complex64,
+    d_dy: Complex64,
+    d_dz: Complex64,
+}
+
+fn influence(k: Option<f64>, p: [f64; 2], source: &Panel, own: bool) -> Influence {
+    let mut out = Influence {
+        value: Complex64::new(0.0, 0.0),
+        d_dy: Complex64::new(0.0, 0.0),
+        d_dz: Complex64::new(0.0, 0.0),
+    };
+    for (half, is_self) in [(*source, own), (source.mirrored_in_centreplane(), false)] {
+        let image = half.mirrored_in_free_surface();
+        let direct = half.log_integral(p, is_self);
+        // A lid panel is its own image.
+        let reflected = image.log_integral(p, is_self && image == half);
+        // ln r + ln r₂ at finite frequency, ln r − ln r₂ at infinite.
+        let sign = if k.is_some() { 1.0 } else { -1.0 };
+        out.value += direct.value + sign * reflected.value;
+        out.d_dy += direct.d_dy + sign * reflected.d_dy;
+        out.d_dz += direct.d_dz + sign * reflected.d_dz;
+        if let Some(k) = k {
+            let l = half.length();
+            for (t, wt) in GAUSS8 {
+                let (rv, ry, rz) = remainder(k, p, half.point(t));
+                out.value += wt * l * rv;
+                out.d_dy += wt * l * ry;
+                out.d_dz += wt * l * rz;
             }
         }
     }
-    Ok(HeaveCoefficients {
-        omega,
-        added_mass: coefficient.re,
-        damping: -omega * coefficient.im,
-        wave_amplitude_ratio: k * 2.0 * std::f64::consts::PI * far.norm(),
-    })
+    out
 }
 
 /// R = G − ln r − ln r₂ and its P-gradient.

@@ -1,4 +1,8 @@
 //! Tests of the section-hydrodynamics stage (`src/sections`).
 
+mod support;
+
 mod e1;
+mod irregular;
+mod multipole;
 mod radiation;

@@ -1,60 +1,164 @@
-//! Plain close-fit heave radiation of a semicircle: two independent
-//! computations of the damping, the pressure integral and the far-field
-//! wave amplitude through the energy relation b = ρ g² |A_w|²/ω³
-//! (THEORY.md §4), and their convergence with panel count.
-//!
-//! Measured: the mismatch is 4.3e-3 (40 panels), 2.2e-3 (80), 1.1e-3 (160):
-//! first order, as expected for constant-strength flat panels with midpoint
-//! collocation. Tolerance 5e-3 at 80 panels. Comparison with published
-//! semicircle tables and irregular-frequency removal follow (issue 3).
+//! Close-fit heave radiation (`src/sections/radiation.rs`,
+//! `coefficients.rs`): the energy relation between two independent
+//! computations of the damping, the limits ω → 0 and ω → ∞, and
+//! convergence with panel count.
 
-use springing::sections::radiation::{heave_radiation, panels_from_points, HeaveCoefficients};
+use super::support::*;
+use springing::sections::coefficients::SectionSolver;
+use springing::sections::radiation::{Frequency, HeaveRadiation};
 
-fn semicircle(radius: f64, n: usize) -> Vec<[f64; 2]> {
-    (0..=n)
-        .map(|i| {
-            let t = std::f64::consts::FRAC_PI_2 * i as f64 / n as f64;
-            [radius * t.sin(), -radius * t.cos()]
-        })
-        .collect()
-}
-
-const G: f64 = 9.81;
-const RHO: f64 = 1000.0;
-
-fn energy_mismatch(c: &HeaveCoefficients) -> f64 {
-    let b_far = RHO * G * G * c.wave_amplitude_ratio.powi(2) / c.omega.powi(3);
-    (c.damping - b_far).abs() / c.damping
-}
-
+/// b from the pressure integral against ρ g² |A_w|²/ω³ from the far field
+/// (THEORY.md §4), on the default fine mesh (no extrapolation: the energy
+/// relation is a property of each discrete solution). Tolerance 0.5 %
+/// where radiation matters (b ≥ 0.05 ω a); above that frequency b is
+/// exponentially small and its relative error meaningless.
 #[test]
-fn damping_from_pressure_equals_damping_from_radiated_energy() {
-    let panels = panels_from_points(&semicircle(1.0, 80));
-    for kr in [0.05, 0.2, 0.5, 1.0, 1.5, 2.0, 3.0] {
-        let c = heave_radiation(&panels, (kr * G).sqrt(), G, RHO).expect("solvable");
-        let e = energy_mismatch(&c);
-        eprintln!("KR {kr}: a/(rho pi R^2/2) = {:.4}, b/(rho omega pi R^2/2) = {:.4}, energy mismatch {e:.2e}",
-            c.added_mass / (RHO * std::f64::consts::FRAC_PI_2),
-            c.damping / (RHO * std::f64::consts::FRAC_PI_2 * c.omega));
-        assert!(c.added_mass > 0.0 && c.damping > 0.0, "KR {kr}");
-        assert!(e < 5e-3, "KR {kr}: {e}");
+fn energy_relation_far_field_versus_pressure() {
+    let solver = SectionSolver {
+        extrapolate: false,
+        ..SectionSolver::default()
+    };
+    let shapes = [
+        ("semicircle", semicircle().1, 2.0),
+        ("rectangle B/T=2", rectangle(2.0, 1.0), 2.0),
+        ("Lewis B/T=3.5 sigma=0.95", lewis(3.5, 1.0, 0.95).1, 3.5),
+    ];
+    for (name, shape, beam) in shapes {
+        let mut worst = 0.0_f64;
+        for nd in [0.02, 0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0] {
+            let omega = omega_for(nd, beam);
+            let c = solver
+                .heave(&shape, Frequency::Finite(omega), G, RHO)
+                .expect("solves");
+            if c.damping < 0.05 * omega * c.added_mass {
+                continue;
+            }
+            let b_far = RHO * G * G * c.wave_amplitude_ratio.powi(2) / omega.powi(3);
+            worst = worst.max((c.damping - b_far).abs() / c.damping);
+        }
+        eprintln!("{name}: energy relation worst mismatch {worst:.2e}");
+        assert!(worst < 5e-3, "{name}: {worst}");
     }
 }
 
+/// b → 0 as ω → 0 (linearly) and as ω → ∞ (algebraically for a
+/// surface-piercing body), never negative.
 #[test]
-fn energy_mismatch_converges_at_first_order() {
-    let omega = G.sqrt(); // KR = 1
-    let e: Vec<f64> = [40, 80, 160]
-        .iter()
-        .map(|&n| {
-            let panels = panels_from_points(&semicircle(1.0, n));
-            energy_mismatch(&heave_radiation(&panels, omega, G, RHO).expect("solvable"))
-        })
-        .collect();
-    let orders: Vec<f64> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
-    eprintln!("energy mismatch 40/80/160 panels: {e:?}, observed orders {orders:?}");
-    assert!(
-        orders.iter().all(|&p| (0.8..=1.3).contains(&p)),
-        "{orders:?}"
+fn damping_vanishes_at_both_ends_of_the_frequency_range() {
+    let (_, shape) = semicircle();
+    let solver = SectionSolver::default();
+    let b = |omega: f64| {
+        solver
+            .heave(&shape, Frequency::Finite(omega), G, RHO)
+            .expect("solves")
+            .damping
+    };
+    let peak = b(omega_for(0.3, 2.0)); // near the maximum of b(ω)
+    let (low, high) = (b(1e-3), b(omega_for(40.0, 2.0)));
+    eprintln!(
+        "b(1e-3 rad/s)/b_peak = {:.2e}, b(w^2 R/g = 40)/b_peak = {:.2e}",
+        low / peak,
+        high / peak
     );
+    assert!(
+        low > 0.0 && high >= 0.0,
+        "damping must not be negative: {low} {high}"
+    );
+    assert!(
+        low / peak < 1e-2 && high / peak < 1e-3,
+        "{low} {high} {peak}"
+    );
+}
+
+/// a(∞) of the semicircle is ρπR²/2 exactly; the rigid-lid solve with the
+/// default (extrapolated) settings must hit it within 0.5 % (acceptance);
+/// measured ≈ 3e-4.
+#[test]
+fn infinite_frequency_added_mass_of_the_semicircle() {
+    let (_, shape) = semicircle();
+    let a = SectionSolver::default()
+        .heave(&shape, Frequency::Infinite, G, RHO)
+        .expect("solves")
+        .added_mass;
+    let exact = RHO * std::f64::consts::FRAC_PI_2;
+    eprintln!("semicircle a(inf) / (rho pi R^2/2) = {:.6}", a / exact);
+    assert!((a / exact - 1.0).abs() < 5e-3);
+}
+
+/// a(ω) tends to the rigid-lid a(∞) as ω grows (THEORY.md §4 limit), with
+/// a − a(∞) = O(1/K): the gap must shrink by about half when K doubles.
+#[test]
+fn finite_frequency_added_mass_tends_to_the_rigid_lid_value() {
+    let shape = rectangle(2.0, 1.0);
+    let solver = SectionSolver::default();
+    let a_inf = solver
+        .heave(&shape, Frequency::Infinite, G, RHO)
+        .expect("solves")
+        .added_mass;
+    let gap = |nd: f64| {
+        let a = solver
+            .heave(&shape, Frequency::Finite(omega_for(nd, 2.0)), G, RHO)
+            .expect("solves")
+            .added_mass;
+        (a_inf - a) / a_inf
+    };
+    let (g1, g2) = (gap(25.0), gap(50.0));
+    eprintln!("rectangle: (a_inf - a)/a_inf = {g1:.3e} at 25, {g2:.3e} at 50");
+    assert!(g1 > 0.0 && g2 > 0.0 && g2 < 0.7 * g1 && g2 < 0.02);
+}
+
+/// Plain flat panels converge at first order on a curve (observed order
+/// in [0.7, 1.3], approaching 1 from below); Richardson extrapolation on nested meshes raises it
+/// (observed order ≥ 1.7). Measured on the semicircle's a(∞), exact
+/// ρπR²/2, with the polygon itself refined (n chords, 2n fine panels).
+#[test]
+fn convergence_with_panel_count() {
+    let (form, _) = semicircle();
+    let exact = RHO * std::f64::consts::FRAC_PI_2;
+    let error = |n: usize, extrapolate: bool| {
+        let shape = springing::sections::geometry::SectionShape::new(form.contour(n));
+        let s = SectionSolver {
+            panels: 2 * n,
+            extrapolate,
+            ..SectionSolver::default()
+        };
+        (s.heave(&shape, Frequency::Infinite, G, RHO)
+            .expect("solves")
+            .added_mass
+            / exact
+            - 1.0)
+            .abs()
+    };
+    for extrapolate in [false, true] {
+        let e: Vec<f64> = [8, 16, 32, 64]
+            .iter()
+            .map(|&n| error(n, extrapolate))
+            .collect();
+        let orders: Vec<f64> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+        eprintln!("extrapolate {extrapolate}: errors {e:?} orders {orders:?}");
+        for p in orders {
+            if extrapolate {
+                assert!(p >= 1.7, "{p}");
+            } else {
+                assert!((0.7..=1.3).contains(&p), "{p}");
+            }
+        }
+    }
+}
+
+/// The potential returned on the contour is the field of the solved
+/// sources: evaluated just off a collocation point it reproduces the body
+/// condition ∂φ/∂n = n_z.
+#[test]
+fn field_satisfies_the_body_condition_at_collocation_points() {
+    let shape = lewis(3.5, 1.0, 0.95).1;
+    let mesh = shape.mesh(24, true);
+    let r =
+        HeaveRadiation::new(&mesh, Frequency::Finite(omega_for(1.0, 3.5)), G, RHO).expect("solves");
+    for p in &mesh.body {
+        let (c, n) = (p.midpoint(), p.normal());
+        let f = r.field_at(&mesh, G, [c[0] + 1e-9 * n[0], c[1] + 1e-9 * n[1]]);
+        let vn = f[1] * n[0] + f[2] * n[1];
+        assert!((vn.re - n[1]).abs() < 1e-6 && vn.im.abs() < 1e-6, "{vn}");
+    }
 }

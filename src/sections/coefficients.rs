@@ -1,0 +1,100 @@
+//! Sectional heave coefficients a(ω), b(ω), |A_w|(ω) and a(∞) with the
+//! default numerics: close-fit sources with irregular-frequency removal on
+//! a pair of nested meshes and Richardson extrapolation.
+//!
+//! Why extrapolate: flat constant-strength panels on a chord-approximated
+//! curve converge at first order (each vertex is a weak corner); measured on
+//! the semicircle the error is ≈ 0.33/N in a(∞). With nested meshes of N/2
+//! and N panels, X = 2 X_N − X_{N/2} removes that leading term; the
+//! extrapolated semicircle values agree with the multipole solution to
+//! ≈1e-4 at N = 32 (tests/sections).
+
+use super::geometry::SectionShape;
+use super::radiation::{Frequency, HeaveRadiation};
+use crate::error::SectionError;
+
+/// Numerical settings of the section solver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionSolver {
+    /// Body panels on the half contour of the fine mesh (even).
+    pub panels: usize,
+    /// Interior free-surface lid against irregular frequencies.
+    pub irregular_frequency_removal: bool,
+    /// Richardson extrapolation from the N/2 and N meshes.
+    pub extrapolate: bool,
+    /// Least number of fine-mesh panels per radiated wavelength 2π/K along
+    /// the half girth; raises `panels` at high frequency.
+    pub panels_per_wavelength: f64,
+}
+
+impl Default for SectionSolver {
+    fn default() -> Self {
+        Self {
+            panels: 32,
+            irregular_frequency_removal: true,
+            extrapolate: true,
+            panels_per_wavelength: 10.0,
+        }
+    }
+}
+
+/// Heave coefficients of one section at one frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionCoefficients {
+    /// a, kg/m.
+    pub added_mass: f64,
+    /// b, kg/(m s) (0 at ω = ∞).
+    pub damping: f64,
+    /// |A_w| per unit heave amplitude, each side.
+    pub wave_amplitude_ratio: f64,
+}
+
+impl SectionSolver {
+    /// Body panels of the coarse mesh (half those of the fine mesh): the
+    /// requested count, raised so that the fine mesh resolves the radiated
+    /// wave (capped at 2000; at ω = ∞ the requested count).
+    pub fn coarse_panels(&self, shape: &SectionShape, frequency: Frequency, gravity: f64) -> usize {
+        let wave = match frequency {
+            Frequency::Finite(omega) => {
+                let k = omega * omega / gravity;
+                (self.panels_per_wavelength * shape.half_girth() * k / (2.0 * std::f64::consts::PI))
+                    .ceil()
+            }
+            Frequency::Infinite => 0.0,
+        };
+        ((self.panels as f64).max(wave).min(2000.0) as usize / 2).max(1)
+    }
+
+    /// Heave coefficients of `shape` at `frequency`.
+    pub fn heave(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+        density: f64,
+    ) -> Result<SectionCoefficients, SectionError> {
+        let coarse = shape.mesh(
+            self.coarse_panels(shape, frequency, gravity),
+            self.irregular_frequency_removal,
+        );
+        let fine = coarse.refined();
+        let solve = |mesh| {
+            HeaveRadiation::new(mesh, frequency, gravity, density).map(|r| SectionCoefficients {
+                added_mass: r.added_mass,
+                damping: r.damping,
+                wave_amplitude_ratio: r.wave_amplitude_ratio,
+            })
+        };
+        let f = solve(&fine)?;
+        if !self.extrapolate {
+            return Ok(f);
+        }
+        let c = solve(&coarse)?;
+        let x = |fine: f64, coarse: f64| 2.0 * fine - coarse;
+        Ok(SectionCoefficients {
+            added_mass: x(f.added_mass, c.added_mass),
+            damping: x(f.damping, c.damping),
+            wave_amplitude_ratio: x(f.wave_amplitude_ratio, c.wave_amplitude_ratio),
+        })
+    }
+}
