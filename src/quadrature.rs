@@ -1,6 +1,20 @@
 //! Gauss–Legendre rules on [0, 1] (nodes, weights summing to 1), shared by
 //! the beam elements and the boundary-element panels.
 
+/// 2-point rule, exact for polynomials of degree ≤ 3.
+pub const GAUSS2: [(f64, f64); 2] = [
+    (0.211_324_865_405_187_1, 0.5),
+    (0.788_675_134_594_812_9, 0.5),
+];
+
+/// 4-point rule, exact for polynomials of degree ≤ 7.
+pub const GAUSS4: [(f64, f64); 4] = [
+    (0.069_431_844_202_973_7, 0.173_927_422_568_726_9),
+    (0.330_009_478_207_571_9, 0.326_072_577_431_273_1),
+    (0.669_990_521_792_428_1, 0.326_072_577_431_273_1),
+    (0.930_568_155_797_026_3, 0.173_927_422_568_726_9),
+];
+
 /// 5-point rule, exact for polynomials of degree ≤ 9.
 pub const GAUSS5: [(f64, f64); 5] = [
     (0.046_910_077_030_668, 0.118_463_442_528_094_5),
@@ -28,7 +42,12 @@ mod tests {
 
     #[test]
     fn rules_integrate_their_degree_exactly() {
-        for (rule, degree) in [(&GAUSS5[..], 9), (&GAUSS8[..], 15)] {
+        for (rule, degree) in [
+            (&GAUSS2[..], 3),
+            (&GAUSS4[..], 7),
+            (&GAUSS5[..], 9),
+            (&GAUSS8[..], 15),
+        ] {
             for p in 0..=degree {
                 let sum: f64 = rule.iter().map(|(x, w)| w * x.powi(p)).sum();
                 assert!((sum - 1.0 / (p as f64 + 1.0)).abs() < 1e-15, "degree {p}");

@@ -58,6 +58,27 @@ pub fn pulsating_source(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
     }
 }
 
+/// The regular part R = G − ln r − ln r₂ of the source and its gradient:
+/// R = −2 Re[e^w E1(w)] − 2 ln r₂ + 2πi e^{w̄}, with ∂w/∂z = K,
+/// ∂w/∂y = iK sgn X and d/dw [e^w E1(w)] = e^w E1(w) − 1/w, whose −1/w
+/// cancels the gradient of −2 ln r₂. Logarithmically singular only as
+/// P → Q̄ (source on the free surface).
+pub fn regular_part(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
+    let x = p[0] - q[0];
+    let y_image = p[1] + q[1];
+    let r2_image = x * x + y_image * y_image;
+    let s = x.signum() * if x == 0.0 { 0.0 } else { 1.0 };
+    let w = Complex64::new(k * y_image, k * x.abs());
+    let f = exp_e1(w);
+    let wave = Complex64::new(0.0, 2.0 * std::f64::consts::PI) * w.conj().exp();
+    // −2 Re[(e^w E1 − 1/w) ∂w] − 2 ∂ ln r₂ = −2 Re[f ∂w] (the 1/w terms cancel).
+    SourcePotential {
+        value: -2.0 * f.re - r2_image.ln() + wave,
+        d_dy: 2.0 * k * s * f.im - Complex64::i() * k * s * wave,
+        d_dz: -2.0 * k * f.re + k * wave,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -105,6 +126,19 @@ mod tests {
                 sommerfeld.norm() < 1e-4 * g.value.norm(),
                 "{y}: {sommerfeld}"
             );
+        }
+    }
+
+    #[test]
+    fn regular_part_is_the_source_minus_both_logarithms() {
+        for p in [[1.3, -0.2], [-0.9, -1.6], [0.41, -0.69], [4.0, -0.05]] {
+            let (g, r) = (pulsating_source(K, p, Q), regular_part(K, p, Q));
+            let (x, zd, zi) = (p[0] - Q[0], p[1] - Q[1], p[1] + Q[1]);
+            let (r2d, r2i) = (x * x + zd * zd, x * x + zi * zi);
+            let logs = 0.5 * (r2d.ln() + r2i.ln());
+            assert!((g.value - logs - r.value).norm() < 1e-12);
+            assert!((g.d_dy - (x / r2d + x / r2i) - r.d_dy).norm() < 1e-11);
+            assert!((g.d_dz - (zd / r2d + zi / r2i) - r.d_dz).norm() < 1e-11);
         }
     }
 

@@ -8,7 +8,9 @@
 //! - [`green`]: deep-water 2-D pulsating source.
 
 pub mod coefficients;
+pub mod diffraction;
 pub mod e1;
+pub mod froude_krylov;
 pub mod geometry;
 pub mod green;
 pub mod lewis;

@@ -38,10 +38,10 @@
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::geometry::SectionMesh;
-use super::green::pulsating_source;
+use super::green::regular_part;
 use super::panel::Panel;
 use crate::error::SectionError;
-use crate::quadrature::GAUSS8;
+use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
@@ -80,6 +80,56 @@ impl HeaveRadiation {
         gravity: f64,
         density: f64,
     ) -> Result<HeaveRadiation, SectionError> {
+        let solution = SymmetricSolution::new(mesh, frequency, gravity, |p| {
+            Complex64::new(p.normal()[1], 0.0)
+        })?;
+        let k = solution.wavenumber;
+        let force: Complex64 = mesh
+            .body
+            .iter()
+            .zip(&solution.potential)
+            .map(|(p, f)| f * p.normal()[1] * p.length())
+            .sum();
+        let coefficient = -2.0 * density * force; // a − i b/ω (both sides)
+        let (damping, wave_amplitude_ratio) = match (frequency, k) {
+            (Frequency::Finite(omega), Some(k)) => (
+                -omega * coefficient.im,
+                k * 2.0 * std::f64::consts::PI * solution.far_field(mesh).norm(),
+            ),
+            _ => (0.0, 0.0),
+        };
+        Ok(HeaveRadiation {
+            frequency,
+            sources: solution.sources,
+            potential: solution.potential,
+            added_mass: coefficient.re,
+            damping,
+            wave_amplitude_ratio,
+        })
+    }
+}
+
+/// The source solution of a problem symmetric about y = 0 with a given
+/// normal velocity ∂φ/∂n on the body.
+#[derive(Debug, Clone)]
+pub struct SymmetricSolution {
+    /// K = ω²/g (None at infinite frequency).
+    pub wavenumber: Option<f64>,
+    /// Source strengths: body panels, then lid panels.
+    pub sources: Vec<Complex64>,
+    /// φ at the body collocation points.
+    pub potential: Vec<Complex64>,
+}
+
+impl SymmetricSolution {
+    /// Solves with ∂φ/∂n = `normal_velocity(panel)` at each body
+    /// collocation point (and the lid condition on the lid).
+    pub fn new(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        gravity: f64,
+        normal_velocity: impl Fn(&Panel) -> Complex64,
+    ) -> Result<SymmetricSolution, SectionError> {
         let k = match frequency {
             Frequency::Finite(omega) => Some(omega * omega / gravity),
             Frequency::Infinite => None,
@@ -96,7 +146,7 @@ impl HeaveRadiation {
             let normal = collocation.normal();
             let on_body = i < nb;
             if on_body {
-                rhs[i] = Complex64::new(normal[1], 0.0);
+                rhs[i] = normal_velocity(collocation);
             }
             for (j, source) in sources.iter().enumerate() {
                 let inf = influence(k, p, source, i == j);
@@ -121,40 +171,28 @@ impl HeaveRadiation {
                 panels: nb,
             })?;
         let phi = &potential * &sigma;
-        let force: Complex64 = mesh
-            .body
-            .iter()
-            .zip(phi.iter())
-            .map(|(p, f)| f * p.normal()[1] * p.length())
-            .sum();
-        let coefficient = -2.0 * density * force; // a − i b/ω (both sides)
-        let (damping, wave_amplitude_ratio) = match (frequency, k) {
-            (Frequency::Finite(omega), Some(k)) => {
-                let mut far = Complex64::new(0.0, 0.0);
-                for (s, panel) in sigma.iter().zip(&sources) {
-                    for half in [**panel, panel.mirrored_in_centreplane()] {
-                        for (t, wt) in GAUSS8 {
-                            let q = half.point(t);
-                            far +=
-                                s * wt * half.length() * Complex64::new(k * q[1], k * q[0]).exp();
-                        }
-                    }
-                }
-                (
-                    -omega * coefficient.im,
-                    k * 2.0 * std::f64::consts::PI * far.norm(),
-                )
-            }
-            _ => (0.0, 0.0),
-        };
-        Ok(HeaveRadiation {
-            frequency,
+        Ok(SymmetricSolution {
+            wavenumber: k,
             sources: sigma.iter().copied().collect(),
             potential: phi.iter().copied().collect(),
-            added_mass: coefficient.re,
-            damping,
-            wave_amplitude_ratio,
         })
+    }
+
+    /// C of the far field φ → 2πi e^{Kz} e^{−iK|y|} C (finite frequency).
+    pub fn far_field(&self, mesh: &SectionMesh) -> Complex64 {
+        let Some(k) = self.wavenumber else {
+            return Complex64::new(0.0, 0.0);
+        };
+        let mut far = Complex64::new(0.0, 0.0);
+        for (s, panel) in self.sources.iter().zip(mesh.body.iter().chain(&mesh.lid)) {
+            for half in [*panel, panel.mirrored_in_centreplane()] {
+                for (t, wt) in GAUSS8 {
+                    let q = half.point(t);
+                    far += s * wt * half.length() * Complex64::new(k * q[1], k * q[0]).exp();
+                }
+            }
+        }
+        far
     }
 }
 
@@ -204,26 +242,33 @@ fn influence(k: Option<f64>, p: [f64; 2], source: &Panel, own: bool) -> Influenc
         out.d_dz += direct.d_dz + sign * reflected.d_dz;
         if let Some(k) = k {
             let l = half.length();
-            for (t, wt) in GAUSS8 {
-                let (rv, ry, rz) = remainder(k, p, half.point(t));
-                out.value += wt * l * rv;
-                out.d_dy += wt * l * ry;
-                out.d_dz += wt * l * rz;
+            for &(t, wt) in gauss_rule(k, p, &half) {
+                let r = regular_part(k, p, half.point(t));
+                out.value += wt * l * r.value;
+                out.d_dy += wt * l * r.d_dy;
+                out.d_dz += wt * l * r.d_dz;
             }
         }
     }
     out
 }
 
-/// R = G − ln r − ln r₂ and its P-gradient.
-fn remainder(k: f64, p: [f64; 2], q: [f64; 2]) -> (Complex64, Complex64, Complex64) {
-    let g = pulsating_source(k, p, q);
-    let (x, zd, zi) = (p[0] - q[0], p[1] - q[1], p[1] + q[1]);
-    let (r2d, r2i) = (x * x + zd * zd, x * x + zi * zi);
-    let logs = 0.5 * (r2d.ln() + r2i.ln());
-    (
-        g.value - logs,
-        g.d_dy - (x / r2d + x / r2i),
-        g.d_dz - (zd / r2d + zi / r2i),
-    )
+/// Gauss rule for the regular part over `panel` seen from `p`: R is
+/// smooth except near the image point (log singularity) and oscillates on
+/// the scale 1/K, so far panels that are short against the wave need few
+/// points. Thresholds are set so that the multipole comparison of
+/// tests/sections is unchanged to 1e-5.
+fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
+    let l = panel.length();
+    let m = panel.midpoint();
+    let dy = p[0] - m[0];
+    // Distance to the panel's free-surface image (R's singular point).
+    let d = dy.hypot(p[1] + m[1]);
+    if d > 4.0 * l && k * l < 0.5 {
+        &GAUSS2
+    } else if d > 1.5 * l && k * l < 1.0 {
+        &GAUSS4
+    } else {
+        &GAUSS8
+    }
 }

@@ -2,6 +2,7 @@
 
 mod support;
 
+mod diffraction;
 mod e1;
 mod irregular;
 mod multipole;

@@ -1,0 +1,88 @@
+//! Heave wave excitation of a section in beam seas at zero speed
+//! (THEORY.md §6), by direct diffraction and by the sectional Haskind
+//! relation, plus the Froude–Krylov part.
+//!
+//! Incident wave of unit amplitude travelling to +y (β = 90°):
+//! ζ = e^{i(ωt − ky)}, φ_I = (ig/ω) e^{kz} e^{−iky}, k = ω²/g. For the
+//! vertical force on a symmetric section only the symmetric part
+//! φ_I,s = (ig/ω) e^{kz} cos ky matters. With p = −ρ iω φ and n into the
+//! fluid, the vertical force is f = iωρ ∮ φ n_z dl:
+//!
+//! ```text
+//! f^FK = iωρ ∮ φ_I n_z dl          = ρ g F(x)            (see froude_krylov)
+//! f^D  = iωρ ∮ φ_D n_z dl,   ∂φ_D/∂n = −∂φ_I/∂n          (direct)
+//!      = −iωρ ∮ φ₃ ∂φ_I/∂n dl                              (Haskind)
+//! ```
+//!
+//! The Haskind form follows from Green's theorem between φ_D and the heave
+//! radiation potential φ₃ (∂φ₃/∂n = n_z), both outgoing and satisfying the
+//! free-surface condition; it needs only φ₃ on the contour, which the
+//! strip-theory stage reuses for every heading and speed.
+
+use super::froude_krylov::froude_krylov_integral;
+use super::geometry::{SectionMesh, SectionShape};
+use super::panel::Panel;
+use super::radiation::{Frequency, HeaveRadiation, SymmetricSolution};
+use crate::error::SectionError;
+use num_complex::Complex64;
+
+/// Sectional vertical wave forces per unit length and unit wave amplitude,
+/// N/m per m, complex amplitudes for exp(+iωt).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeamSeaHeaveExcitation {
+    /// ρ g F(x).
+    pub froude_krylov: Complex64,
+    /// Diffraction force from the directly solved diffraction potential.
+    pub diffraction_direct: Complex64,
+    /// Diffraction force by the sectional Haskind relation.
+    pub diffraction_haskind: Complex64,
+}
+
+/// ∂φ_I,s/∂n at a panel midpoint (symmetric incident potential).
+fn incident_normal_velocity(panel: &Panel, omega: f64, gravity: f64) -> Complex64 {
+    let k = omega * omega / gravity;
+    let [y, z] = panel.midpoint();
+    let n = panel.normal();
+    let amplitude = Complex64::new(0.0, gravity / omega) * (k * z).exp() * k;
+    amplitude * (-(k * y).sin() * n[0] + (k * y).cos() * n[1])
+}
+
+/// Beam-sea heave excitation of `shape` on `mesh` at wave frequency `omega`.
+pub fn beam_sea_heave_excitation(
+    shape: &SectionShape,
+    mesh: &SectionMesh,
+    omega: f64,
+    gravity: f64,
+    density: f64,
+) -> Result<BeamSeaHeaveExcitation, SectionError> {
+    let k = omega * omega / gravity;
+    let i_omega_rho = Complex64::new(0.0, omega * density);
+    let direct = SymmetricSolution::new(mesh, Frequency::Finite(omega), gravity, |p| {
+        -incident_normal_velocity(p, omega, gravity)
+    })?;
+    let diffraction_direct = 2.0
+        * i_omega_rho
+        * mesh
+            .body
+            .iter()
+            .zip(&direct.potential)
+            .map(|(p, phi)| phi * p.normal()[1] * p.length())
+            .sum::<Complex64>();
+    let radiation = HeaveRadiation::new(mesh, Frequency::Finite(omega), gravity, density)?;
+    let diffraction_haskind = -2.0
+        * i_omega_rho
+        * mesh
+            .body
+            .iter()
+            .zip(&radiation.potential)
+            .map(|(p, phi3)| phi3 * incident_normal_velocity(p, omega, gravity) * p.length())
+            .sum::<Complex64>();
+    Ok(BeamSeaHeaveExcitation {
+        froude_krylov: Complex64::new(
+            density * gravity * froude_krylov_integral(shape, k, 1.0),
+            0.0,
+        ),
+        diffraction_direct,
+        diffraction_haskind,
+    })
+}

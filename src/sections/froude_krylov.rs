@@ -1,0 +1,116 @@
+//! Sectional Froude–Krylov integral and the Smith-effect mean depth
+//! (THEORY.md §6):
+//!
+//! ```text
+//! F(x) = −∮_C e^{kz} e^{−ik y sin β} n₃ dl = 2 ∫_{keel → waterline} e^{kz} cos(k y sin β) dy
+//! ```
+//!
+//! (n into the fluid; on the starboard half n₃ dl = −dy, and the port half
+//! is the mirror image, which turns e^{−iky sin β} into 2 cos). On each
+//! straight segment of the contour kz + i k y sin β is linear, so the
+//! integral is exact: Δy (e^{c₁} − e^{c₀})/(c₁ − c₀). A rectangle gives
+//! F = 2 e^{−kT} sin(kB sin β/2)/(k sin β) → B e^{−kT} in head seas.
+//!
+//! Mean depth d̄: e^{−k d̄} B = F(β = 180°), so d̄ = −ln(F/B)/k, tending to
+//! the mean draft A/B as k → 0.
+
+use super::geometry::SectionShape;
+use num_complex::Complex64;
+
+/// F(x) for wavenumber `k` and sin β (real: the section is symmetric).
+pub fn froude_krylov_integral(shape: &SectionShape, k: f64, sin_beta: f64) -> f64 {
+    let ks = k * sin_beta;
+    shape
+        .points()
+        .windows(2)
+        .map(|w| {
+            let (dy, dz) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
+            if dy == 0.0 {
+                return 0.0;
+            }
+            let c0 = Complex64::new(k * w[0][1], ks * w[0][0]);
+            let d = Complex64::new(k * dz, ks * dy);
+            // (e^{c0 + d} − e^{c0})/d = e^{c0} (e^d − 1)/d, by series when small.
+            let ratio = if d.norm() < 1e-4 {
+                1.0 + d * (0.5 + d * (1.0 / 6.0 + d / 24.0))
+            } else {
+                (d.exp() - 1.0) / d
+            };
+            2.0 * (dy * c0.exp() * ratio).re
+        })
+        .sum()
+}
+
+/// Smith-effect mean depth d̄(k), m.
+pub fn mean_depth(shape: &SectionShape, k: f64) -> f64 {
+    let beam = shape.beam();
+    if beam <= 0.0 {
+        return 0.0;
+    }
+    if k * shape.draft() < 1e-8 {
+        return shape.area() / beam;
+    }
+    -(froude_krylov_integral(shape, k, 0.0) / beam).ln() / k
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rectangle() -> SectionShape {
+        SectionShape::new(vec![[0.0, -2.5], [5.0, -2.5], [5.0, 0.0]])
+    }
+
+    #[test]
+    fn rectangle_in_head_seas_is_b_exp_minus_kt() {
+        for k in [1e-6, 0.01, 0.3, 2.0, 9.0] {
+            let f = froude_krylov_integral(&rectangle(), k, 0.0);
+            let exact = 10.0 * (-2.5 * k).exp();
+            assert!((f - exact).abs() <= 1e-10 * exact, "k {k}: {f} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn rectangle_in_oblique_seas_matches_the_closed_form() {
+        for (k, s) in [(0.2, 1.0), (1.3, 0.5), (4.0, -0.7)] {
+            let f = froude_krylov_integral(&rectangle(), k, s);
+            let exact = 2.0 * (-2.5 * k).exp() * (5.0 * k * s).sin() / (k * s);
+            assert!(
+                (f - exact).abs() <= 1e-10 * exact.abs().max(1e-3),
+                "{k} {s}: {f} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn curved_section_matches_fine_quadrature_and_mean_depth_limits() {
+        let shape = SectionShape::new(
+            (0..=40)
+                .map(|i| {
+                    let t = std::f64::consts::FRAC_PI_2 * i as f64 / 40.0;
+                    [3.0 * t.sin(), -2.0 * t.cos()]
+                })
+                .collect(),
+        );
+        let (k, s) = (0.8, 0.6);
+        // Midpoint rule on each segment with 2000 sub-steps.
+        let mut q = 0.0;
+        for w in shape.points().windows(2) {
+            for j in 0..2000 {
+                let t = (j as f64 + 0.5) / 2000.0;
+                let (y, z) = (
+                    w[0][0] + t * (w[1][0] - w[0][0]),
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                );
+                q += 2.0 * (k * z).exp() * (k * s * y).cos() * (w[1][0] - w[0][0]) / 2000.0;
+            }
+        }
+        let f = froude_krylov_integral(&shape, k, s);
+        assert!((f - q).abs() < 1e-7 * q.abs(), "{f} vs {q}");
+        // d̄ → A/B as k → 0 and lies between 0 and the draft.
+        let d0 = mean_depth(&shape, 1e-9);
+        assert!((d0 - shape.area() / shape.beam()).abs() < 1e-9);
+        let d1 = mean_depth(&shape, 1.0);
+        assert!(d1 > 0.0 && d1 < shape.draft());
+    }
+}
