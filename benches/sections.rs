@@ -41,5 +41,34 @@ fn section(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, section);
+/// Whole hull: 40 distinct Wigley stations × 20 frequencies (plus ω = ∞),
+/// rayon over all pairs. (The 40 × 200 is ten times this.)
+fn whole_hull(c: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/wigley.toml");
+    let text = std::fs::read_to_string(&path)
+        .expect("shipped file")
+        .replace("stations = 21", "stations = 42");
+    let ship = springing::ship::Ship::from_toml(&text, &path).expect("valid");
+    let hull = ship.hull.expect("hull");
+    let omega: Vec<f64> = (0..20).map(|i| 0.2 + 0.15 * i as f64).collect();
+    let solver = SectionSolver::default();
+    let mut group = c.benchmark_group("whole_hull");
+    group.sample_size(10);
+    group.bench_function("wigley_40x20", |b| {
+        b.iter(|| {
+            springing::sections::hull::HullSections::new(
+                &hull,
+                &omega,
+                9.81,
+                1000.0,
+                &solver,
+                &|_, _| {},
+            )
+            .expect("solves")
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, section, whole_hull);
 criterion_main!(benches);

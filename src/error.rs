@@ -103,7 +103,7 @@ pub enum BeamError {
 }
 
 /// Errors of the section-hydrodynamics stage.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, Clone, thiserror::Error, PartialEq)]
 pub enum SectionError {
     /// The boundary-element system could not be solved.
     #[error(

@@ -4,6 +4,7 @@
 
 pub mod check;
 pub mod modes;
+pub mod sections;
 
 use crate::conventions::{CONVENTIONS, ENGINE_VERSION};
 use crate::ship::Ship;

@@ -13,6 +13,9 @@ use super::geometry::SectionShape;
 use super::radiation::{Frequency, HeaveRadiation};
 use crate::error::SectionError;
 
+/// Largest fine-mesh body panel count chosen by the wave-resolution rule.
+pub const MAX_PANELS: usize = 256;
+
 /// Numerical settings of the section solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionSolver {
@@ -52,7 +55,10 @@ pub struct SectionCoefficients {
 impl SectionSolver {
     /// Body panels of the coarse mesh (half those of the fine mesh): the
     /// requested count, raised so that the fine mesh resolves the radiated
-    /// wave (capped at 2000; at ω = ∞ the requested count).
+    /// wave, up to [`MAX_PANELS`] (at ω = ∞ the requested count). Above
+    /// K·(half girth) ≈ 2π·MAX_PANELS/panels_per_wavelength the waves are
+    /// shorter than the mesh resolves; a(ω) is then within a few per cent of
+    /// a(∞) and b is small, and the results stay finite but lose accuracy.
     pub fn coarse_panels(&self, shape: &SectionShape, frequency: Frequency, gravity: f64) -> usize {
         let wave = match frequency {
             Frequency::Finite(omega) => {
@@ -62,7 +68,7 @@ impl SectionSolver {
             }
             Frequency::Infinite => 0.0,
         };
-        ((self.panels as f64).max(wave).min(2000.0) as usize / 2).max(1)
+        ((self.panels as f64).max(wave).min(MAX_PANELS as f64) as usize / 2).max(1)
     }
 
     /// Heave coefficients of `shape` at `frequency`.
@@ -91,10 +97,13 @@ impl SectionSolver {
         }
         let c = solve(&coarse)?;
         let x = |fine: f64, coarse: f64| 2.0 * fine - coarse;
+        // b ≥ 0 is energy conservation; where b is below the discretisation
+        // noise (short waves, |b| ~ 1e-5 ω a) the extrapolation can dip
+        // below zero, and zero is the better estimate.
         Ok(SectionCoefficients {
             added_mass: x(f.added_mass, c.added_mass),
-            damping: x(f.damping, c.damping),
-            wave_amplitude_ratio: x(f.wave_amplitude_ratio, c.wave_amplitude_ratio),
+            damping: x(f.damping, c.damping).max(0.0),
+            wave_amplitude_ratio: x(f.wave_amplitude_ratio, c.wave_amplitude_ratio).max(0.0),
         })
     }
 }

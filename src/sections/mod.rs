@@ -1,11 +1,21 @@
 //! Stage 2 — two-dimensional section hydrodynamics (THEORY.md §4, §6).
 //!
-//! Pipeline position: after [`crate::beam`] (independent of it), before the
-//! strip-theory stage. Built so far: the special function and the Green
-//! function on which the close-fit boundary-element solver rests.
+//! Pipeline position: takes the validated [`crate::ship::Hull`]
+//! (independent of the beam stage); its outputs feed the strip-theory
+//! stage.
 //!
 //! - [`e1`]: complex exponential integral e^z E1(z);
-//! - [`green`]: deep-water 2-D pulsating source.
+//! - [`green`]: deep-water 2-D pulsating source and its regular part;
+//! - [`panel`]: straight panels and closed-form log integrals;
+//! - [`geometry`]: section shapes, body and lid meshes;
+//! - [`radiation`]: close-fit source solver (heave radiation, any
+//!   symmetric normal velocity) with irregular-frequency removal;
+//! - [`coefficients`]: default numerics (nested meshes + Richardson);
+//! - [`lewis`], [`multipole`]: Lewis forms and the Ursell–Tasai multipole
+//!   method, the independent second solver;
+//! - [`froude_krylov`]: F(x) on the exact contour and the Smith depth;
+//! - [`diffraction`]: beam-sea diffraction, direct and by Haskind;
+//! - [`hull`]: all stations × all frequencies in parallel.
 
 pub mod coefficients;
 pub mod diffraction;
@@ -13,6 +23,7 @@ pub mod e1;
 pub mod froude_krylov;
 pub mod geometry;
 pub mod green;
+pub mod hull;
 pub mod lewis;
 pub mod multipole;
 pub mod panel;

@@ -15,6 +15,51 @@ pub struct ShipFile {
     /// `[analysis]`: discretisation settings (optional).
     #[serde(default)]
     pub analysis: AnalysisTable,
+    /// `[hull]`: underwater geometry (optional; needed from the section
+    /// stage on).
+    pub hull: Option<HullTable>,
+}
+
+/// How the hull stations are given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HullForm {
+    /// `[[hull.station]]` offsets.
+    #[default]
+    Offsets,
+    /// Rectangular sections of `beam`, `stations` equally spaced.
+    Box,
+    /// Wigley hull y = B/2 (1 − (2ξ)²)(1 − (z/T)²).
+    Wigley,
+}
+
+/// `[hull]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullTable {
+    /// Even-keel draft T, m above the baseline.
+    pub draft: f64,
+    /// "offsets" (default), "box" or "wigley".
+    #[serde(default)]
+    pub form: HullForm,
+    /// Beam B, m (parametric forms).
+    pub beam: Option<f64>,
+    /// Number of stations (parametric forms).
+    pub stations: Option<usize>,
+    /// `[[hull.station]]` (offsets form).
+    #[serde(default)]
+    pub station: Vec<StationTable>,
+}
+
+/// `[[hull.station]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StationTable {
+    /// Position, m from the AP.
+    pub x: f64,
+    /// Half-breadth points [y, z] from the keel upward; z from the
+    /// baseline, m.
+    pub offsets: Vec<[f64; 2]>,
 }
 
 /// `[ship]`.

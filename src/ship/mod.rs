@@ -10,9 +10,13 @@
 
 mod distribution;
 mod file;
+mod frequencies;
+mod hull;
 mod validate;
 
 pub use distribution::{LinearPiece, PiecewiseLinear};
+pub use frequencies::FrequencyGrid;
+pub use hull::{Hull, Station};
 
 use crate::error::InputError;
 use std::path::{Path, PathBuf};
@@ -41,6 +45,8 @@ pub struct Ship {
     pub structure: Structure,
     /// Discretisation settings.
     pub analysis: Analysis,
+    /// Underwater hull geometry, if the file has `[hull]`.
+    pub hull: Option<Hull>,
 }
 
 /// Hull-girder properties as a beam (THEORY.md §2).

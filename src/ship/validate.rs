@@ -326,6 +326,11 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         }
     }
 
+    let hull = raw
+        .hull
+        .as_ref()
+        .and_then(|h| super::hull::validate(h, s.length_pp, &mut p.0));
+
     if !p.0.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
@@ -352,5 +357,6 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
             elements,
             flexible_modes,
         },
+        hull,
     })
 }

@@ -167,3 +167,107 @@ fn unreadable_file_and_bad_overrides() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--modes"));
 }
+
+#[test]
+fn sections_json_has_the_documented_shape() {
+    let out = springing(&[
+        "sections",
+        &ship_path("wigley.toml"),
+        "--json",
+        "--count",
+        "4",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert!(v["conventions"].as_str().is_some());
+    let omega = v["omega"].as_array().expect("omega");
+    assert_eq!(omega.len(), 4);
+    let stations = v["stations"].as_array().expect("stations");
+    assert_eq!(stations.len(), 21);
+    for s in stations {
+        for key in ["x", "beam", "draft", "area", "added_mass_infinite"] {
+            assert!(s[key].as_f64().is_some_and(f64::is_finite), "{key}");
+        }
+        for key in ["added_mass", "damping", "wave_amplitude_ratio"] {
+            assert_eq!(s[key].as_array().expect(key).len(), 4, "{key}");
+        }
+    }
+    // Zero-area end stations give zero coefficients.
+    assert_eq!(stations[0]["area"].as_f64(), Some(0.0));
+    assert_eq!(stations[0]["added_mass_infinite"].as_f64(), Some(0.0));
+}
+
+#[test]
+fn sections_need_a_hull_and_a_sensible_grid() {
+    let text = std::fs::read_to_string(ship_path("box-barge.toml")).expect("read");
+    let no_hull = text.split("[hull]").next().expect("prefix").to_string();
+    let path = write_temp("nohull.toml", &no_hull);
+    let out = springing(&["sections", path.to_str().expect("path")]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("[hull]"));
+    for args in [["--omega-min", "2.0"], ["--count", "1"]] {
+        let mut a = vec!["sections", &ship_path("box-barge.toml")]
+            .into_iter()
+            .map(String::from)
+            .collect::<Vec<_>>();
+        a.extend(args.iter().map(|s| s.to_string()));
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        let out = springing(&[&a[..], &["--omega-max", "1.0"]].concat());
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert!(out.stdout.is_empty());
+    }
+}
+
+/// Acceptance: no NaN or infinity for ω from 1e-3 to 50 rad/s on every
+/// shipped hull.
+#[test]
+fn no_nan_on_any_shipped_hull_from_very_long_to_very_short_waves() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("ships");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(dir).expect("ships/") {
+        let path = entry.expect("entry").path();
+        if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("read");
+        if !text.contains("[hull]") {
+            continue;
+        }
+        let out = springing(&[
+            "sections",
+            path.to_str().expect("path"),
+            "--json",
+            "--omega-min",
+            "0.001",
+            "--omega-max",
+            "50",
+            "--count",
+            "5",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            path.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+        for s in v["stations"].as_array().expect("stations") {
+            for key in ["added_mass", "damping", "wave_amplitude_ratio"] {
+                for x in s[key].as_array().expect(key) {
+                    let x = x.as_f64().expect("a number (JSON has no NaN)");
+                    assert!(
+                        x.is_finite() && (key == "added_mass" || x >= 0.0),
+                        "{}: {key} {x}",
+                        path.display()
+                    );
+                }
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked >= 2, "expected the shipped hulls");
+}

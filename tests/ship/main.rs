@@ -2,6 +2,8 @@
 //! error naming the field path and the offending value; independent
 //! problems are reported together; good files round-trip their numbers.
 
+mod hull;
+
 use springing::error::InputError;
 use springing::ship::Ship;
 use std::path::Path;

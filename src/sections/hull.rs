@@ -1,0 +1,123 @@
+//! Sectional coefficients of a whole hull over a frequency grid: every
+//! (station, frequency) pair is independent, so the sweep runs in parallel
+//! (rayon); results do not depend on the thread count (each pair is
+//! computed by the same sequential code).
+
+use super::coefficients::SectionSolver;
+use super::geometry::SectionShape;
+use super::radiation::Frequency;
+use crate::error::SectionError;
+use crate::ship::Hull;
+use rayon::prelude::*;
+
+/// Heave coefficients of one station over the frequency grid.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct StationCoefficients {
+    /// Position, m from the AP.
+    pub x: f64,
+    /// Waterline beam, m.
+    pub beam: f64,
+    /// Draft of the section, m.
+    pub draft: f64,
+    /// Immersed area, m².
+    pub area: f64,
+    /// a(ω), kg/m.
+    pub added_mass: Vec<f64>,
+    /// b(ω), kg/(m s).
+    pub damping: Vec<f64>,
+    /// |A_w|(ω) per unit heave amplitude, each side.
+    pub wave_amplitude_ratio: Vec<f64>,
+    /// a(∞), kg/m.
+    pub added_mass_infinite: f64,
+}
+
+/// Sectional coefficients of every station of a hull.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HullSections {
+    /// Frequencies ω, rad/s.
+    pub omega: Vec<f64>,
+    /// Per station, aft to forward.
+    pub stations: Vec<StationCoefficients>,
+}
+
+impl HullSections {
+    /// Computes all stations at all `omega` (> 0) plus ω = ∞. `progress`
+    /// is called with (done, total) as (distinct section, frequency) pairs
+    /// complete.
+    pub fn new(
+        hull: &Hull,
+        omega: &[f64],
+        gravity: f64,
+        density: f64,
+        solver: &SectionSolver,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<HullSections, SectionError> {
+        // Identical contours (e.g. a parallel middle body) are solved once.
+        let mut unique: Vec<&[[f64; 2]]> = Vec::new();
+        let shape_of: Vec<usize> = hull
+            .stations
+            .iter()
+            .map(
+                |st| match unique.iter().position(|u| *u == st.contour.as_slice()) {
+                    Some(i) => i,
+                    None => {
+                        unique.push(&st.contour);
+                        unique.len() - 1
+                    }
+                },
+            )
+            .collect();
+        let nf = omega.len() + 1;
+        let total = unique.len() * nf;
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let results: Vec<Result<[f64; 3], SectionError>> = (0..total)
+            .into_par_iter()
+            .map(|pair| {
+                let (s, f) = (pair / nf, pair % nf);
+                let contour = unique[s];
+                let out = if contour.is_empty() {
+                    Ok([0.0; 3])
+                } else {
+                    let shape = SectionShape::new(contour.to_vec());
+                    let frequency = if f < omega.len() {
+                        Frequency::Finite(omega[f])
+                    } else {
+                        Frequency::Infinite
+                    };
+                    solver
+                        .heave(&shape, frequency, gravity, density)
+                        .map(|c| [c.added_mass, c.damping, c.wave_amplitude_ratio])
+                };
+                let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                progress(d, total);
+                out
+            })
+            .collect();
+        let mut stations = Vec::with_capacity(hull.stations.len());
+        for (station, &s) in hull.stations.iter().zip(&shape_of) {
+            let row: Vec<[f64; 3]> = results[s * nf..(s + 1) * nf]
+                .iter()
+                .cloned()
+                .collect::<Result<_, _>>()?;
+            let shape = SectionShape::new(station.contour.clone());
+            stations.push(StationCoefficients {
+                x: station.x,
+                beam: station.beam(),
+                draft: if station.contour.is_empty() {
+                    0.0
+                } else {
+                    shape.draft()
+                },
+                area: station.area(),
+                added_mass: row[..omega.len()].iter().map(|r| r[0]).collect(),
+                damping: row[..omega.len()].iter().map(|r| r[1]).collect(),
+                wave_amplitude_ratio: row[..omega.len()].iter().map(|r| r[2]).collect(),
+                added_mass_infinite: row[omega.len()][0],
+            });
+        }
+        Ok(HullSections {
+            omega: omega.to_vec(),
+            stations,
+        })
+    }
+}

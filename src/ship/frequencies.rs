@@ -1,0 +1,46 @@
+//! Frequency grids (rad/s), checked: finite, 0 < min < max, count ≥ 2.
+
+use crate::error::FieldError;
+
+/// Equally spaced frequencies from `min` to `max` inclusive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyGrid {
+    values: Vec<f64>,
+}
+
+impl FrequencyGrid {
+    /// A grid of `count` frequencies from `min` to `max`, rad/s.
+    pub fn new(min: f64, max: f64, count: usize) -> Result<FrequencyGrid, FieldError> {
+        if !(min.is_finite() && min > 0.0) {
+            return Err(FieldError::new(
+                "omega min",
+                min,
+                "a positive finite frequency in rad/s",
+            ));
+        }
+        if !(max.is_finite() && max > min) {
+            return Err(FieldError::new(
+                "omega max",
+                max,
+                format!("a finite frequency above min = {min} rad/s"),
+            ));
+        }
+        if !(2..=100_000).contains(&count) {
+            return Err(FieldError::new(
+                "frequency count",
+                count,
+                "from 2 to 100000",
+            ));
+        }
+        Ok(FrequencyGrid {
+            values: (0..count)
+                .map(|i| min + (max - min) * i as f64 / (count - 1) as f64)
+                .collect(),
+        })
+    }
+
+    /// The frequencies.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+}
