@@ -53,6 +53,26 @@ pub struct SectionCoefficients {
 }
 
 impl SectionSolver {
+    /// Lid panels of the coarse mesh: about the size of the body panels
+    /// (at least 2); 0 without removal or at ω = ∞. (A coarser lid still
+    /// removes the irregular frequencies but its error then no longer
+    /// follows the body refinement, which spoils the Richardson step:
+    /// measured on the far-field Haskind check, 0.4 % → 1.8 %.)
+    pub fn coarse_lid_panels(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+    ) -> usize {
+        match frequency {
+            Frequency::Finite(_) if self.irregular_frequency_removal => {
+                let body = self.coarse_panels(shape, frequency, gravity) as f64;
+                ((body * 0.5 * shape.beam() / shape.half_girth()).round() as usize).max(2)
+            }
+            _ => 0,
+        }
+    }
+
     /// Body panels of the coarse mesh (half those of the fine mesh): the
     /// requested count, raised so that the fine mesh resolves the radiated
     /// wave, up to [`MAX_PANELS`] (at ω = ∞ the requested count). Above
@@ -81,7 +101,7 @@ impl SectionSolver {
     ) -> Result<SectionCoefficients, SectionError> {
         let coarse = shape.mesh(
             self.coarse_panels(shape, frequency, gravity),
-            self.irregular_frequency_removal,
+            self.coarse_lid_panels(shape, frequency, gravity),
         );
         let fine = coarse.refined();
         let solve = |mesh| {

@@ -67,9 +67,9 @@ impl SectionShape {
     }
 
     /// Panels: about `n` on the body, distributed by length with every
-    /// vertex a panel end (each segment gets at least one panel), and, if
-    /// `lid`, lid panels of about the same size.
-    pub fn mesh(&self, n: usize, lid: bool) -> SectionMesh {
+    /// vertex a panel end (each segment gets at least one panel), and
+    /// `lid` equal panels on the interior waterline (0 for none).
+    pub fn mesh(&self, n: usize, lid: usize) -> SectionMesh {
         let lengths: Vec<f64> = self
             .points
             .windows(2)
@@ -85,14 +85,13 @@ impl SectionShape {
             body.extend(split(Panel { a: w[0], b: w[1] }, k));
         }
         let half_beam = 0.5 * self.beam();
-        let lid = if lid && half_beam > 0.0 {
-            let k = ((n as f64 * half_beam / total).round() as usize).max(2);
+        let lid = if lid > 0 && half_beam > 0.0 {
             split(
                 Panel {
                     a: [0.0, 0.0],
                     b: [half_beam, 0.0],
                 },
-                k,
+                lid,
             )
         } else {
             Vec::new()
@@ -135,9 +134,9 @@ mod tests {
         let s = SectionShape::new(vec![[0.0, -2.0], [3.0, -2.0], [3.0, 0.0]]);
         assert_eq!((s.beam(), s.draft()), (6.0, 2.0));
         assert!((s.area() - 12.0).abs() < 1e-12);
-        let m = s.mesh(10, true);
+        let m = s.mesh(10, 3);
         assert_eq!(m.body.len(), 10);
-        assert!(m.lid.len() >= 2);
+        assert_eq!(m.lid.len(), 3);
         let total: f64 = m.body.iter().map(|p| p.length()).sum();
         assert!((total - 5.0).abs() < 1e-12);
         assert_eq!(m.refined().body.len(), 20);

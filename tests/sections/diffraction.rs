@@ -26,7 +26,7 @@ fn direct_diffraction_equals_haskind() {
             let solver = SectionSolver::default();
             let coarse = shape.mesh(
                 solver.coarse_panels(&shape, Frequency::Finite(omega), G),
-                true,
+                solver.coarse_lid_panels(&shape, Frequency::Finite(omega), G),
             );
             let fine = coarse.refined();
             let e = beam_sea_heave_excitation(&shape, &fine, omega, G, RHO).expect("solves");
@@ -75,7 +75,7 @@ fn direct_and_haskind_converge_to_each_other_with_refinement() {
     let gaps: Vec<f64> = [16, 32, 64, 128]
         .iter()
         .map(|&n| {
-            let e = beam_sea_heave_excitation(&shape, &shape.mesh(n, true), omega, G, RHO)
+            let e = beam_sea_heave_excitation(&shape, &shape.mesh(n, n / 2), omega, G, RHO)
                 .expect("solves");
             (e.diffraction_direct - e.diffraction_haskind).norm()
         })

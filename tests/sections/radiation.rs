@@ -152,7 +152,7 @@ fn convergence_with_panel_count() {
 #[test]
 fn field_satisfies_the_body_condition_at_collocation_points() {
     let shape = lewis(3.5, 1.0, 0.95).1;
-    let mesh = shape.mesh(24, true);
+    let mesh = shape.mesh(24, 8);
     let r =
         HeaveRadiation::new(&mesh, Frequency::Finite(omega_for(1.0, 3.5)), G, RHO).expect("solves");
     for p in &mesh.body {
