@@ -24,5 +24,6 @@ pub mod quadrature;
 pub mod report;
 pub mod sections;
 pub mod ship;
+pub mod strip;
 
 pub use error::{BeamError, Error, FieldError, InputError, SectionError};

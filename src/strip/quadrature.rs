@@ -1,0 +1,71 @@
+//! Gauss–Legendre quadrature along the hull with the mode shapes ψ_r and
+//! slopes ψ_r' = dψ_r/dx evaluated from the finite-element interpolation
+//! (not by differencing sampled values).
+//!
+//! The integration intervals are bounded by every beam node and every
+//! breakpoint of the sectional data inside the wetted extent, with 8 points
+//! each: exact for polynomial integrands of degree ≤ 15 on each interval
+//! (the mode shapes are cubic per element, so ψ_k ψ_l × a cubic sectional
+//! distribution is integrated exactly).
+
+use crate::beam::DryModes;
+use crate::quadrature::GAUSS8;
+
+/// Quadrature points, weights and mode values along the hull.
+#[derive(Debug, Clone)]
+pub struct HullQuadrature {
+    /// Points x_q, m from the AP.
+    pub x: Vec<f64>,
+    /// Weights w_q, m.
+    pub weight: Vec<f64>,
+    /// ψ_r(x_q): `shape[q][r]`.
+    pub shape: Vec<Vec<f64>>,
+    /// ψ_r'(x_q): `slope[q][r]`.
+    pub slope: Vec<Vec<f64>>,
+}
+
+impl HullQuadrature {
+    /// Quadrature over [`start`, `end`] ∩ the beam, with extra interval
+    /// boundaries at `breakpoints` (e.g. hull stations).
+    pub fn new(modes: &DryModes, start: f64, end: f64, breakpoints: &[f64]) -> HullQuadrature {
+        let nodes = modes.x();
+        let (lo, hi) = (start.max(nodes[0]), end.min(nodes[nodes.len() - 1]));
+        let mut cuts: Vec<f64> = nodes
+            .iter()
+            .chain(breakpoints)
+            .copied()
+            .filter(|&x| x > lo && x < hi)
+            .chain([lo, hi])
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (hi - lo).abs().max(1.0));
+        let n_modes = modes.modes.len();
+        let mut q = HullQuadrature {
+            x: Vec::new(),
+            weight: Vec::new(),
+            shape: Vec::new(),
+            slope: Vec::new(),
+        };
+        for w in cuts.windows(2) {
+            let h = w[1] - w[0];
+            if h <= 0.0 {
+                continue;
+            }
+            for (t, wt) in GAUSS8 {
+                let x = w[0] + t * h;
+                q.x.push(x);
+                q.weight.push(wt * h);
+                q.shape
+                    .push((0..n_modes).map(|r| modes.deflection_at(r, x)).collect());
+                q.slope
+                    .push((0..n_modes).map(|r| modes.slope_at(r, x)).collect());
+            }
+        }
+        q
+    }
+
+    /// Number of modes.
+    pub fn modes(&self) -> usize {
+        self.shape.first().map(Vec::len).unwrap_or(0)
+    }
+}

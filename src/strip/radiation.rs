@@ -1,0 +1,59 @@
+//! Generalized radiation coefficients with forward speed (THEORY.md §5,
+//! M 4-79 … 4-86). With m̃ = a + b/(iω), D⁺ψ = iωψ + Uψ', D⁻ψ = iωψ − Uψ':
+//!
+//! ```text
+//! F_kl = −∫ (D⁺ψ_k)(D⁻ψ_l) m̃ dx = ω² A_kl − iω B_kl
+//! A_kl = ∫ [ ψ_k ψ_l a + (U/ω²) Δ_kl b + (U²/ω²) ψ_k' ψ_l' a ] dx
+//! B_kl = ∫ [ ψ_k ψ_l b − U Δ_kl a + (U²/ω²) ψ_k' ψ_l' b ] dx,   Δ_kl = ψ_k ψ_l' − ψ_k' ψ_l
+//! ```
+//!
+//! Δ_kl = −Δ_lk gives the reciprocity A_kl(U) = A_lk(−U), B_kl(U) = B_lk(−U)
+//! exactly, and symmetric A, B at U = 0. For heave (ψ = 1) and STF pitch
+//! (ψ = −x) these are the Salvesen–Tuck–Faltinsen (1970) strip-theory
+//! coefficients without transom terms.
+
+use super::quadrature::HullQuadrature;
+use super::sectional::SectionalCoefficients;
+use nalgebra::DMatrix;
+
+/// A(ω_e) and B(ω_e) for every mode pair.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneralizedRadiation {
+    /// A_kl, kg (for the mode normalisation of the dry modes).
+    pub added_mass: DMatrix<f64>,
+    /// B_kl, kg/s.
+    pub damping: DMatrix<f64>,
+}
+
+impl GeneralizedRadiation {
+    /// Coefficients at encounter frequency `omega` (> 0) and speed `speed`
+    /// (m/s, any sign).
+    pub fn new(
+        q: &HullQuadrature,
+        sections: &dyn SectionalCoefficients,
+        omega: f64,
+        speed: f64,
+    ) -> GeneralizedRadiation {
+        let n = q.modes();
+        let (u, u2w2) = (speed, speed * speed / (omega * omega));
+        let mut a = DMatrix::zeros(n, n);
+        let mut b = DMatrix::zeros(n, n);
+        for (i, &x) in q.x.iter().enumerate() {
+            let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
+            let (am, dm) = (sections.added_mass(x, omega), sections.damping(x, omega));
+            for k in 0..n {
+                for l in 0..n {
+                    let pp = psi[k] * psi[l];
+                    let delta = psi[k] * dpsi[l] - dpsi[k] * psi[l];
+                    let dd = dpsi[k] * dpsi[l];
+                    a[(k, l)] += w * (pp * am + u / (omega * omega) * delta * dm + u2w2 * dd * am);
+                    b[(k, l)] += w * (pp * dm - u * delta * am + u2w2 * dd * dm);
+                }
+            }
+        }
+        GeneralizedRadiation {
+            added_mass: a,
+            damping: b,
+        }
+    }
+}

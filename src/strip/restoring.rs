@@ -1,0 +1,26 @@
+//! Generalized hydrostatic restoring (THEORY.md §7):
+//! C_kl = ρ g ∫ B(x) ψ_k(x) ψ_l(x) dx over the waterplane.
+
+use super::quadrature::HullQuadrature;
+use super::sectional::SectionalCoefficients;
+use nalgebra::DMatrix;
+
+/// C_kl, N/m for the mode normalisation of the dry modes.
+pub fn restoring(
+    q: &HullQuadrature,
+    sections: &dyn SectionalCoefficients,
+    density: f64,
+    gravity: f64,
+) -> DMatrix<f64> {
+    let n = q.modes();
+    let mut c = DMatrix::zeros(n, n);
+    for (i, &x) in q.x.iter().enumerate() {
+        let f = density * gravity * q.weight[i] * sections.breadth(x);
+        for k in 0..n {
+            for l in 0..n {
+                c[(k, l)] += f * q.shape[i][k] * q.shape[i][l];
+            }
+        }
+    }
+    c
+}
