@@ -5,7 +5,8 @@
 pub const CONVENTIONS: &str = "SI units (m, kg, s, N, rad). Axes: x forward (bow at largest x), y to port, z up, \
 z = 0 calm waterline; stations and node positions x are measured from the aft perpendicular (AP). \
 Time dependence exp(+i omega t), physical value = Re{.}; omega is the encounter frequency unless named omega0. \
-Heading beta = direction the waves travel from +x (180 deg head seas, 0 deg following). \
+Heading beta = direction the waves travel from +x (180 deg head seas, 0 deg following); \
+incident wave zeta = zeta_a exp(i(omega t - k (x - x_mid) cos beta - k y sin beta)), phase origin at midship x_mid = L_pp/2. \
 Modes: r = 0 heave (psi = 1), r = 1 pitch about the centre of gravity (psi proportional to x - x_G), r >= 2 flexible \
 (r = 2 two-noded); every mode normalized so psi = +1 at the forward end of the beam. \
 Pitch angle positive bow down (= -dpsi/dx times the pitch coordinate). \

@@ -20,6 +20,7 @@
 pub mod beam;
 pub mod conventions;
 pub mod error;
+pub mod interpolation;
 pub mod quadrature;
 pub mod report;
 pub mod sections;

@@ -10,12 +10,16 @@
 //! - [`quadrature`]: Gauss points along the hull with ψ_r, ψ_r' there;
 //! - [`radiation`]: A_kl(ω_e, U), B_kl(ω_e, U);
 //! - [`restoring`]: C_kl = ρ g ∫ B ψ_k ψ_l dx;
-//! - [`sectional`]: the sectional-coefficient interface.
+//! - [`sectional`]: the sectional-coefficient interface;
+//! - [`tabulated`]: that interface over computed hull sections (PCHIP);
+//! - [`excitation`]: Froude–Krylov excitation E_k^FK (diffraction follows).
 
+pub mod excitation;
 pub mod quadrature;
 pub mod radiation;
 pub mod restoring;
 pub mod sectional;
+pub mod tabulated;
 
 pub use quadrature::HullQuadrature;
 pub use sectional::SectionalCoefficients;

@@ -38,9 +38,10 @@ impl GeneralizedRadiation {
         let (u, u2w2) = (speed, speed * speed / (omega * omega));
         let mut a = DMatrix::zeros(n, n);
         let mut b = DMatrix::zeros(n, n);
-        for (i, &x) in q.x.iter().enumerate() {
+        let (added, damping) = sections.profile(&q.x, omega);
+        for i in 0..q.x.len() {
             let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
-            let (am, dm) = (sections.added_mass(x, omega), sections.damping(x, omega));
+            let (am, dm) = (added[i], damping[i]);
             for k in 0..n {
                 for l in 0..n {
                     let pp = psi[k] * psi[l];

@@ -13,4 +13,13 @@ pub trait SectionalCoefficients: Sync {
     fn breadth(&self, x: f64) -> f64;
     /// Aft and forward ends of the wetted hull, m from the AP.
     fn extent(&self) -> (f64, f64);
+
+    /// a and b at every point of `xs` for one frequency (override when the
+    /// data can do it faster than point by point).
+    fn profile(&self, xs: &[f64], omega: f64) -> (Vec<f64>, Vec<f64>) {
+        (
+            xs.iter().map(|&x| self.added_mass(x, omega)).collect(),
+            xs.iter().map(|&x| self.damping(x, omega)).collect(),
+        )
+    }
 }

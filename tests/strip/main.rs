@@ -1,5 +1,7 @@
 //! Tests of the strip-theory stage (`src/strip`).
 
+mod excitation;
 mod radiation;
 mod restoring;
 mod support;
+mod tabulated;
