@@ -9,7 +9,7 @@
 //! extrapolated semicircle values agree with the multipole solution to
 //! ≈1e-4 at N = 32 (tests/sections).
 
-use super::geometry::SectionShape;
+use super::geometry::{SectionMesh, SectionShape};
 use super::radiation::{Frequency, HeaveRadiation};
 use crate::error::SectionError;
 
@@ -99,31 +99,74 @@ impl SectionSolver {
         gravity: f64,
         density: f64,
     ) -> Result<SectionCoefficients, SectionError> {
-        let coarse = shape.mesh(
+        Ok(self
+            .heave_solutions(shape, frequency, gravity, density)?
+            .coefficients())
+    }
+
+    /// The radiation solutions on the coarse and fine meshes (kept for
+    /// quantities that need the contour potential, e.g. the Haskind
+    /// excitation), from which [`SectionSolution::coefficients`] follow.
+    pub fn heave_solutions(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+        density: f64,
+    ) -> Result<SectionSolution, SectionError> {
+        let coarse_mesh = shape.mesh(
             self.coarse_panels(shape, frequency, gravity),
             self.coarse_lid_panels(shape, frequency, gravity),
         );
-        let fine = coarse.refined();
-        let solve = |mesh| {
-            HeaveRadiation::new(mesh, frequency, gravity, density).map(|r| SectionCoefficients {
-                added_mass: r.added_mass,
-                damping: r.damping,
-                wave_amplitude_ratio: r.wave_amplitude_ratio,
-            })
+        let fine_mesh = coarse_mesh.refined();
+        let fine = HeaveRadiation::new(&fine_mesh, frequency, gravity, density)?;
+        let coarse = if self.extrapolate {
+            Some((
+                HeaveRadiation::new(&coarse_mesh, frequency, gravity, density)?,
+                coarse_mesh,
+            ))
+        } else {
+            None
         };
-        let f = solve(&fine)?;
-        if !self.extrapolate {
-            return Ok(f);
-        }
-        let c = solve(&coarse)?;
-        let x = |fine: f64, coarse: f64| 2.0 * fine - coarse;
-        // b ≥ 0 is energy conservation; where b is below the discretisation
-        // noise (short waves, |b| ~ 1e-5 ω a) the extrapolation can dip
-        // below zero, and zero is the better estimate.
-        Ok(SectionCoefficients {
-            added_mass: x(f.added_mass, c.added_mass),
-            damping: x(f.damping, c.damping).max(0.0),
-            wave_amplitude_ratio: x(f.wave_amplitude_ratio, c.wave_amplitude_ratio).max(0.0),
+        Ok(SectionSolution {
+            fine: (fine, fine_mesh),
+            coarse,
         })
+    }
+}
+
+/// Radiation solutions of one section at one frequency.
+#[derive(Debug, Clone)]
+pub struct SectionSolution {
+    /// Fine mesh and its solution.
+    pub fine: (HeaveRadiation, SectionMesh),
+    /// Coarse mesh and its solution (None without extrapolation).
+    pub coarse: Option<(HeaveRadiation, SectionMesh)>,
+}
+
+impl SectionSolution {
+    /// Extrapolates (or takes the fine value of) any scalar computed from a
+    /// mesh and its solution.
+    pub fn combine<T>(&self, f: impl Fn(&HeaveRadiation, &SectionMesh) -> T) -> T
+    where
+        T: std::ops::Mul<f64, Output = T> + std::ops::Sub<Output = T>,
+    {
+        let fine = f(&self.fine.0, &self.fine.1);
+        match &self.coarse {
+            Some((r, m)) => fine * 2.0 - f(r, m),
+            None => fine,
+        }
+    }
+
+    /// a, b (clamped ≥ 0: b ≥ 0 is energy conservation; where b is below
+    /// the discretisation noise, |b| ~ 1e-5 ω a in short waves, the
+    /// extrapolation can dip below zero and zero is the better estimate)
+    /// and |A_w|.
+    pub fn coefficients(&self) -> SectionCoefficients {
+        SectionCoefficients {
+            added_mass: self.combine(|r, _| r.added_mass),
+            damping: self.combine(|r, _| r.damping).max(0.0),
+            wave_amplitude_ratio: self.combine(|r, _| r.wave_amplitude_ratio).max(0.0),
+        }
     }
 }

@@ -47,6 +47,33 @@ fn incident_normal_velocity(panel: &Panel, omega: f64, gravity: f64) -> Complex6
     amplitude * (-(k * y).sin() * n[0] + (k * y).cos() * n[1])
 }
 
+/// The sectional Haskind integral for heave:
+/// I = ∮ φ₃ ∂/∂n [e^{kz} cos(k y sin β)] dl over both sides, with φ₃ the
+/// heave radiation potential on the contour (midpoint rule on the panels;
+/// the antisymmetric part of the incident wave does not excite heave of a
+/// symmetric section). The sectional diffraction force is then
+/// f^D = −iω_e ρ (ig/ω₀) e^{−ik(x − x_m) cos β} I (THEORY.md §6, route 1).
+pub fn haskind_integral(
+    mesh: &SectionMesh,
+    potential: &[Complex64],
+    k: f64,
+    sin_beta: f64,
+) -> Complex64 {
+    let ks = k * sin_beta;
+    2.0 * mesh
+        .body
+        .iter()
+        .zip(potential)
+        .map(|(p, phi3)| {
+            let [y, z] = p.midpoint();
+            let n = p.normal();
+            let dn =
+                k * (k * z).exp() * (-sin_beta * (ks * y).sin() * n[0] + (ks * y).cos() * n[1]);
+            phi3 * dn * p.length()
+        })
+        .sum::<Complex64>()
+}
+
 /// Beam-sea heave excitation of `shape` on `mesh` at wave frequency `omega`.
 pub fn beam_sea_heave_excitation(
     shape: &SectionShape,
@@ -69,14 +96,9 @@ pub fn beam_sea_heave_excitation(
             .map(|(p, phi)| phi * p.normal()[1] * p.length())
             .sum::<Complex64>();
     let radiation = HeaveRadiation::new(mesh, Frequency::Finite(omega), gravity, density)?;
-    let diffraction_haskind = -2.0
-        * i_omega_rho
-        * mesh
-            .body
-            .iter()
-            .zip(&radiation.potential)
-            .map(|(p, phi3)| phi3 * incident_normal_velocity(p, omega, gravity) * p.length())
-            .sum::<Complex64>();
+    // −iωρ (ig/ω) I = ρ g I at zero speed.
+    let diffraction_haskind =
+        density * gravity * haskind_integral(mesh, &radiation.potential, k, 1.0);
     Ok(BeamSeaHeaveExcitation {
         froude_krylov: Complex64::new(
             density * gravity * froude_krylov_integral(shape, k, 1.0),

@@ -3,11 +3,13 @@
 //! (rayon); results do not depend on the thread count (each pair is
 //! computed by the same sequential code).
 
-use super::coefficients::SectionSolver;
+use super::coefficients::{SectionSolution, SectionSolver};
+use super::diffraction::haskind_integral;
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
 use crate::ship::Hull;
+use num_complex::Complex64;
 use rayon::prelude::*;
 
 /// Heave coefficients of one station over the frequency grid.
@@ -32,12 +34,17 @@ pub struct StationCoefficients {
 }
 
 /// Sectional coefficients of every station of a hull.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct HullSections {
     /// Frequencies ω, rad/s.
     pub omega: Vec<f64>,
     /// Per station, aft to forward.
     pub stations: Vec<StationCoefficients>,
+    /// Radiation solutions per distinct section and finite frequency
+    /// (None for sections without immersed area).
+    solutions: Vec<Vec<Option<SectionSolution>>>,
+    /// Distinct section of each station.
+    shape_of: Vec<usize>,
 }
 
 impl HullSections {
@@ -70,13 +77,13 @@ impl HullSections {
         let nf = omega.len() + 1;
         let total = unique.len() * nf;
         let done = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<Result<[f64; 3], SectionError>> = (0..total)
+        let results: Vec<Result<Option<SectionSolution>, SectionError>> = (0..total)
             .into_par_iter()
             .map(|pair| {
                 let (s, f) = (pair / nf, pair % nf);
                 let contour = unique[s];
                 let out = if contour.is_empty() {
-                    Ok([0.0; 3])
+                    Ok(None)
                 } else {
                     let shape = SectionShape::new(contour.to_vec());
                     let frequency = if f < omega.len() {
@@ -85,20 +92,34 @@ impl HullSections {
                         Frequency::Infinite
                     };
                     solver
-                        .heave(&shape, frequency, gravity, density)
-                        .map(|c| [c.added_mass, c.damping, c.wave_amplitude_ratio])
+                        .heave_solutions(&shape, frequency, gravity, density)
+                        .map(Some)
                 };
                 let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 progress(d, total);
                 out
             })
             .collect();
+        let results: Vec<Option<SectionSolution>> =
+            results.into_iter().collect::<Result<_, _>>()?;
+        let coefficient_rows: Vec<Vec<[f64; 3]>> = results
+            .chunks(nf)
+            .map(|row| {
+                row.iter()
+                    .map(|s| {
+                        s.as_ref()
+                            .map(|s| {
+                                let c = s.coefficients();
+                                [c.added_mass, c.damping, c.wave_amplitude_ratio]
+                            })
+                            .unwrap_or([0.0; 3])
+                    })
+                    .collect()
+            })
+            .collect();
         let mut stations = Vec::with_capacity(hull.stations.len());
         for (station, &s) in hull.stations.iter().zip(&shape_of) {
-            let row: Vec<[f64; 3]> = results[s * nf..(s + 1) * nf]
-                .iter()
-                .cloned()
-                .collect::<Result<_, _>>()?;
+            let row = &coefficient_rows[s];
             let shape = SectionShape::new(station.contour.clone());
             stations.push(StationCoefficients {
                 x: station.x,
@@ -115,9 +136,35 @@ impl HullSections {
                 added_mass_infinite: row[omega.len()][0],
             });
         }
+        let mut solutions: Vec<Vec<Option<SectionSolution>>> = Vec::with_capacity(unique.len());
+        let mut rows = results.into_iter();
+        for _ in 0..unique.len() {
+            let mut row: Vec<Option<SectionSolution>> = rows.by_ref().take(nf).collect();
+            row.truncate(omega.len()); // drop ω = ∞
+            solutions.push(row);
+        }
         Ok(HullSections {
             omega: omega.to_vec(),
             stations,
+            solutions,
+            shape_of,
         })
+    }
+
+    /// The sectional Haskind integral I (see
+    /// [`super::diffraction::haskind_integral`]) of station `station` at
+    /// grid frequency `frequency_index`, for wavenumber `k` and sin β,
+    /// Richardson-extrapolated like the coefficients; 0 without area.
+    pub fn haskind(
+        &self,
+        station: usize,
+        frequency_index: usize,
+        k: f64,
+        sin_beta: f64,
+    ) -> Complex64 {
+        match &self.solutions[self.shape_of[station]][frequency_index] {
+            Some(s) => s.combine(|r, m| haskind_integral(m, &r.potential, k, sin_beta)),
+            None => Complex64::new(0.0, 0.0),
+        }
     }
 }

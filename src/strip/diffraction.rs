@@ -1,0 +1,98 @@
+//! Diffraction excitation of every mode by the sectional Haskind route
+//! with the forward-speed operator (THEORY.md §6, route 1; M 4-57, 4-91):
+//!
+//! ```text
+//! f^D(x) = −iω_e ρ (ig/ω₀) e^{−ik(x − x_m) cos β} I(x; ω_e, k, β)
+//!        = ρ g (ω_e/ω₀) e^{−ik(x − x_m) cos β} I
+//! E_k^D  = ∫ [ ψ_k + (U/(iω_e)) ψ_k' ] f^D(x) dx
+//! ```
+//!
+//! with I = ∮ φ₃(ω_e) ∂/∂n[e^{kz} cos(k y sin β)] dl the sectional Haskind
+//! integral of the 2-D heave radiation potential at the encounter
+//! frequency ([`crate::sections::diffraction::haskind_integral`]). The
+//! sections are solved once per hull on an encounter-frequency grid; I is
+//! evaluated for the condition's k and β at the grid frequencies next to
+//! ω_e and interpolated (PCHIP on a window of 6 grid points, real and
+//! imaginary parts), then along the hull. For pitch ψ = −x this is the
+//! STF diffraction moment with its (x + U/(iω)) factor.
+
+use super::quadrature::HullQuadrature;
+use crate::interpolation::Pchip;
+use crate::sections::hull::HullSections;
+use num_complex::Complex64;
+
+/// A wave condition seen by the ship.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Encounter {
+    /// Wave (absolute) frequency ω₀, rad/s.
+    pub omega_wave: f64,
+    /// Encounter frequency ω_e, rad/s (> 0 here).
+    pub omega_encounter: f64,
+    /// Wavenumber k, rad/m.
+    pub wavenumber: f64,
+    /// Heading β, rad.
+    pub heading: f64,
+    /// Ship speed U, m/s.
+    pub speed: f64,
+    /// Phase origin of the wave (midship), m from the AP.
+    pub x_mid: f64,
+}
+
+/// Sectional diffraction force f^D at each quadrature point, N/m per unit
+/// wave amplitude.
+pub fn sectional_diffraction(
+    q: &HullQuadrature,
+    sections: &HullSections,
+    e: &Encounter,
+    density: f64,
+    gravity: f64,
+) -> Vec<Complex64> {
+    let sin_beta = e.heading.sin();
+    let grid = &sections.omega;
+    // Window of grid points around ω_e for the local interpolation.
+    let j = grid.partition_point(|&w| w < e.omega_encounter);
+    let lo = j.saturating_sub(3);
+    let hi = (lo + 6).min(grid.len());
+    let lo = hi.saturating_sub(6);
+    let window = &grid[lo..hi];
+    let xs: Vec<f64> = sections.stations.iter().map(|s| s.x).collect();
+    let (mut re, mut im) = (Vec::with_capacity(xs.len()), Vec::with_capacity(xs.len()));
+    for s in 0..xs.len() {
+        let values: Vec<Complex64> = (lo..hi)
+            .map(|f| sections.haskind(s, f, e.wavenumber, sin_beta))
+            .collect();
+        let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
+        let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
+        re.push(r.at(e.omega_encounter));
+        im.push(i.at(e.omega_encounter));
+    }
+    let (re, im) = (Pchip::new(xs.clone(), re), Pchip::new(xs, im));
+    let factor = density * gravity * e.omega_encounter / e.omega_wave;
+    q.x.iter()
+        .map(|&x| {
+            let phase = Complex64::from_polar(1.0, -e.wavenumber * (x - e.x_mid) * e.heading.cos());
+            factor * phase * Complex64::new(re.at(x), im.at(x))
+        })
+        .collect()
+}
+
+/// E_k^D for every mode, N per unit modal coordinate and wave amplitude.
+pub fn diffraction_excitation(
+    q: &HullQuadrature,
+    sections: &HullSections,
+    e: &Encounter,
+    density: f64,
+    gravity: f64,
+) -> Vec<Complex64> {
+    let f = sectional_diffraction(q, sections, e, density, gravity);
+    let speed_term = Complex64::new(0.0, -e.speed / e.omega_encounter); // U/(iω_e)
+    (0..q.modes())
+        .map(|k| {
+            q.weight
+                .iter()
+                .enumerate()
+                .map(|(i, w)| w * (q.shape[i][k] + speed_term * q.slope[i][k]) * f[i])
+                .sum()
+        })
+        .collect()
+}
