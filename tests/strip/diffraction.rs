@@ -30,6 +30,7 @@ fn shipped(name: &str) -> (Ship, DryModes) {
 /// the same meshes, PCHIP along the hull). Tolerance 1 % of
 /// ∫ |ψ_k| |f^D| dx (acceptance).
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn haskind_route_equals_strip_sum_of_direct_diffraction() {
     let (ship, modes) = shipped("wigley.toml");
     let hull = ship.hull.as_ref().expect("hull");
