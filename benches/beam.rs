@@ -14,6 +14,7 @@ fn dry_modes(c: &mut Criterion) {
         let analysis = Analysis {
             elements,
             flexible_modes: 10,
+            ..ship.analysis.clone()
         };
         group.bench_with_input(BenchmarkId::from_parameter(elements), &analysis, |b, a| {
             b.iter(|| DryModes::new(&ship.structure, a).expect("solves"))

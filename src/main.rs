@@ -101,13 +101,16 @@ fn run(command: Command) -> Result<String, springing::Error> {
             count,
         } => {
             let ship = Ship::from_file(&file)?;
-            let grid =
-                springing::ship::FrequencyGrid::new(omega_min, omega_max, count).map_err(|e| {
-                    springing::InputError::Invalid {
-                        file: file.clone(),
-                        errors: vec![e],
-                    }
-                })?;
+            let grid = springing::ship::FrequencyGrid::new(
+                omega_min,
+                omega_max,
+                count,
+                ["--omega-min", "--omega-max", "--count"],
+            )
+            .map_err(|e| springing::InputError::Invalid {
+                file: file.clone(),
+                errors: vec![e],
+            })?;
             let hull = ship
                 .hull
                 .as_ref()

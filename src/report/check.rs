@@ -55,5 +55,29 @@ pub fn summary(ship: &Ship) -> String {
         "analysis             {} elements, {} flexible modes",
         ship.analysis.elements, ship.analysis.flexible_modes
     );
+    if let (Some(h), Some(e)) = (&ship.hull, ship.equilibrium()) {
+        let _ = writeln!(
+            out,
+            "hull                 {} stations, draft {:.3} m, displacement {:.6e} kg",
+            h.stations.len(),
+            h.draft,
+            e.displacement
+        );
+        let _ = writeln!(
+            out,
+            "equilibrium          mass/displacement {:+.3} %, x_G - x_B = {:+.4} m ({:+.3} % of L_pp); tolerance {} ",
+            100.0 * e.mass_imbalance,
+            e.centre_of_gravity - e.centre_of_buoyancy,
+            100.0 * e.trim_imbalance,
+            ship.analysis.equilibrium_tolerance
+        );
+    }
+    for (i, c) in ship.conditions.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "condition[{i}]         {} kn ({:.3} m/s), heading {} deg",
+            c.speed_knots, c.speed, c.heading_deg
+        );
+    }
     out
 }

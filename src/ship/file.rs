@@ -18,6 +18,31 @@ pub struct ShipFile {
     /// `[hull]`: underwater geometry (optional; needed from the section
     /// stage on).
     pub hull: Option<HullTable>,
+    /// `[[condition]]`: operating conditions (optional).
+    #[serde(default)]
+    pub condition: Vec<ConditionTable>,
+}
+
+/// `[[condition]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionTable {
+    /// Ship speed, knots (negative: sailing astern).
+    pub speed_knots: f64,
+    /// Wave heading β, degrees (180 head seas).
+    pub heading_deg: f64,
+}
+
+/// `[analysis.frequencies]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrequencyTable {
+    /// Lowest wave frequency ω₀, rad/s.
+    pub min: f64,
+    /// Highest wave frequency ω₀, rad/s.
+    pub max: f64,
+    /// Number of frequencies.
+    pub count: usize,
 }
 
 /// How the hull stations are given.
@@ -137,4 +162,9 @@ pub struct AnalysisTable {
     pub elements: Option<usize>,
     /// Number of flexible dry modes (default 6).
     pub flexible_modes: Option<usize>,
+    /// Wave-frequency grid for the hydrodynamic sweep.
+    pub frequencies: Option<FrequencyTable>,
+    /// Largest accepted relative imbalance of mass against displacement and
+    /// of x_G against x_B (as a fraction of L_pp); default 0.01.
+    pub equilibrium_tolerance: Option<f64>,
 }

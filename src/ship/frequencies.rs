@@ -1,4 +1,4 @@
-//! Frequency grids (rad/s), checked: finite, 0 < min < max, count ≥ 2.
+//! Frequency grids (rad/s), checked: finite, 0 < min < max, 2 ≤ count.
 
 use crate::error::FieldError;
 
@@ -9,27 +9,33 @@ pub struct FrequencyGrid {
 }
 
 impl FrequencyGrid {
-    /// A grid of `count` frequencies from `min` to `max`, rad/s.
-    pub fn new(min: f64, max: f64, count: usize) -> Result<FrequencyGrid, FieldError> {
+    /// A grid of `count` frequencies from `min` to `max`, rad/s; `fields`
+    /// names the three inputs in error messages.
+    pub fn new(
+        min: f64,
+        max: f64,
+        count: usize,
+        fields: [&str; 3],
+    ) -> Result<FrequencyGrid, FieldError> {
         if !(min.is_finite() && min > 0.0) {
             return Err(FieldError::new(
-                "omega min",
+                fields[0],
                 min,
                 "a positive finite frequency in rad/s",
             ));
         }
         if !(max.is_finite() && max > min) {
             return Err(FieldError::new(
-                "omega max",
+                fields[1],
                 max,
-                format!("a finite frequency above min = {min} rad/s"),
+                format!("a finite frequency above {} = {min} rad/s", fields[0]),
             ));
         }
         if !(2..=100_000).contains(&count) {
             return Err(FieldError::new(
-                "frequency count",
+                fields[2],
                 count,
-                "from 2 to 100000",
+                "a count from 2 to 100000",
             ));
         }
         Ok(FrequencyGrid {

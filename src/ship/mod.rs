@@ -27,6 +27,8 @@ pub const DEFAULT_ELEMENTS: usize = 100;
 pub const DEFAULT_FLEXIBLE_MODES: usize = 6;
 /// Default gravitational acceleration, m/s².
 pub const DEFAULT_GRAVITY: f64 = 9.81;
+/// Default equilibrium tolerance (fraction).
+pub const DEFAULT_EQUILIBRIUM_TOLERANCE: f64 = 0.01;
 
 /// A validated ship (SI units throughout, x from the AP).
 #[derive(Debug, Clone)]
@@ -47,6 +49,53 @@ pub struct Ship {
     pub analysis: Analysis,
     /// Underwater hull geometry, if the file has `[hull]`.
     pub hull: Option<Hull>,
+    /// Operating conditions.
+    pub conditions: Vec<Condition>,
+}
+
+/// One operating condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    /// U, m/s (1 kn = 1852/3600 m/s).
+    pub speed: f64,
+    /// β, rad.
+    pub heading: f64,
+    /// Speed as given, knots.
+    pub speed_knots: f64,
+    /// Heading as given, degrees.
+    pub heading_deg: f64,
+}
+
+impl Condition {
+    /// A condition from knots and degrees.
+    pub fn from_knots_and_degrees(speed_knots: f64, heading_deg: f64) -> Condition {
+        Condition {
+            speed: speed_knots * KNOT,
+            heading: heading_deg.to_radians(),
+            speed_knots,
+            heading_deg,
+        }
+    }
+}
+
+/// One knot in m/s.
+pub const KNOT: f64 = 1852.0 / 3600.0;
+
+/// Mass against displacement and x_G against x_B (THEORY.md §7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Equilibrium {
+    /// Structural mass (distributed + point), kg.
+    pub mass: f64,
+    /// ρ∇, kg (∇ by the trapezoidal rule over the stations).
+    pub displacement: f64,
+    /// x_G, m from the AP.
+    pub centre_of_gravity: f64,
+    /// x_B, m from the AP.
+    pub centre_of_buoyancy: f64,
+    /// (mass − ρ∇)/ρ∇.
+    pub mass_imbalance: f64,
+    /// (x_G − x_B)/L_pp.
+    pub trim_imbalance: f64,
 }
 
 /// Hull-girder properties as a beam (THEORY.md §2).
@@ -99,12 +148,16 @@ impl ModalDamping {
 }
 
 /// Discretisation settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Analysis {
     /// Number of beam finite elements requested.
     pub elements: usize,
     /// Number of flexible dry modes.
     pub flexible_modes: usize,
+    /// Wave-frequency grid ω₀ of the hydrodynamic sweep, if given.
+    pub frequencies: Option<FrequencyGrid>,
+    /// Largest accepted equilibrium imbalance (fraction).
+    pub equilibrium_tolerance: f64,
 }
 
 impl Structure {
@@ -132,6 +185,31 @@ impl Structure {
 }
 
 impl Ship {
+    /// Equilibrium of the structure on the hull, if there is a hull.
+    pub fn equilibrium(&self) -> Option<Equilibrium> {
+        let hull = self.hull.as_ref()?;
+        let volume = hull.displacement_volume();
+        let moment: f64 = hull
+            .stations
+            .windows(2)
+            .map(|w| 0.5 * (w[0].x * w[0].area() + w[1].x * w[1].area()) * (w[1].x - w[0].x))
+            .sum();
+        let (mass, x_g) = (
+            self.structure.total_mass(),
+            self.structure.centre_of_gravity(),
+        );
+        let displacement = self.water_density * volume;
+        let x_b = moment / volume;
+        Some(Equilibrium {
+            mass,
+            displacement,
+            centre_of_gravity: x_g,
+            centre_of_buoyancy: x_b,
+            mass_imbalance: (mass - displacement) / displacement,
+            trim_imbalance: (x_g - x_b) / self.length_pp,
+        })
+    }
+
     /// Reads and validates a ship file.
     pub fn from_file(path: &Path) -> Result<Ship, InputError> {
         let text = std::fs::read_to_string(path).map_err(|source| InputError::Read {

@@ -2,8 +2,8 @@
 
 use super::file::{ScalarOrList, ShipFile};
 use super::{
-    Analysis, ModalDamping, PiecewiseLinear, PointMass, Ship, Structure, DEFAULT_ELEMENTS,
-    DEFAULT_FLEXIBLE_MODES, DEFAULT_GRAVITY,
+    Analysis, FrequencyGrid, ModalDamping, PiecewiseLinear, PointMass, Ship, Structure,
+    DEFAULT_ELEMENTS, DEFAULT_EQUILIBRIUM_TOLERANCE, DEFAULT_FLEXIBLE_MODES, DEFAULT_GRAVITY,
 };
 use crate::error::{FieldError, InputError};
 use std::path::Path;
@@ -331,6 +331,59 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         .as_ref()
         .and_then(|h| super::hull::validate(h, s.length_pp, &mut p.0));
 
+    let frequencies = raw.analysis.frequencies.as_ref().and_then(|f| {
+        FrequencyGrid::new(
+            f.min,
+            f.max,
+            f.count,
+            [
+                "analysis.frequencies.min",
+                "analysis.frequencies.max",
+                "analysis.frequencies.count",
+            ],
+        )
+        .map_err(|e| p.0.push(e))
+        .ok()
+    });
+    let equilibrium_tolerance = raw
+        .analysis
+        .equilibrium_tolerance
+        .unwrap_or(DEFAULT_EQUILIBRIUM_TOLERANCE);
+    p.check(
+        "analysis.equilibrium_tolerance",
+        equilibrium_tolerance,
+        |v| v > 0.0 && v < 1.0,
+        "a fraction in (0, 1)",
+    );
+    let mut conditions = Vec::with_capacity(raw.condition.len());
+    for (i, c) in raw.condition.iter().enumerate() {
+        let a = p.check(
+            &format!("condition[{i}].speed_knots"),
+            c.speed_knots,
+            |v| v.abs() <= 100.0,
+            "a speed within ±100 knots",
+        );
+        let b = p.check(
+            &format!("condition[{i}].heading_deg"),
+            c.heading_deg,
+            |v| v.abs() <= 720.0,
+            "a heading in degrees within ±720",
+        );
+        if raw.hull.is_none() {
+            p.push(
+                format!("condition[{i}]"),
+                "given",
+                "a [hull] table: conditions need the hull geometry",
+            );
+        }
+        if a && b {
+            conditions.push(super::Condition::from_knots_and_degrees(
+                c.speed_knots,
+                c.heading_deg,
+            ));
+        }
+    }
+
     if !p.0.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
@@ -339,7 +392,7 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
     }
 
     let dist = |v: &Vec<f64>| PiecewiseLinear::new(st.x.clone(), v.clone());
-    Ok(Ship {
+    let ship = Ship {
         file: file.to_path_buf(),
         name: s.name.clone(),
         length_pp: s.length_pp,
@@ -356,7 +409,53 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         analysis: Analysis {
             elements,
             flexible_modes,
+            frequencies,
+            equilibrium_tolerance,
         },
         hull,
-    })
+        conditions,
+    };
+    check_equilibrium(&ship)?;
+    Ok(ship)
+}
+
+/// THEORY.md §7: ∫ m dx = ρ∇ and x_G = x_B within the file's tolerance.
+fn check_equilibrium(ship: &Ship) -> Result<(), InputError> {
+    let Some(e) = ship.equilibrium() else {
+        return Ok(());
+    };
+    let tol = ship.analysis.equilibrium_tolerance;
+    let mut errors = Vec::new();
+    if e.mass_imbalance.abs() > tol {
+        errors.push(FieldError::new(
+            "structure.mass_per_length",
+            format!(
+                "total mass {:.6e} kg against displacement rho*V = {:.6e} kg ({:+.3} %)",
+                e.mass,
+                e.displacement,
+                100.0 * e.mass_imbalance
+            ),
+            format!("mass equal to the displacement within analysis.equilibrium_tolerance = {tol}"),
+        ));
+    }
+    if e.trim_imbalance.abs() > tol {
+        errors.push(FieldError::new(
+            "structure.mass_per_length",
+            format!(
+                "x_G = {:.4} m against x_B = {:.4} m ({:+.3} % of L_pp)",
+                e.centre_of_gravity,
+                e.centre_of_buoyancy,
+                100.0 * e.trim_imbalance
+            ),
+            format!("x_G = x_B within analysis.equilibrium_tolerance = {tol} of L_pp"),
+        ));
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(InputError::Invalid {
+            file: ship.file.clone(),
+            errors,
+        })
+    }
 }

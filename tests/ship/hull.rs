@@ -17,6 +17,10 @@ mass_per_length = [25000.0, 25000.0]
 rotary_inertia_per_length = [1.0e5, 1.0e5]
 bending_stiffness = [2e11, 2e11]
 shear_stiffness = [5e10, 5e10]
+
+[analysis]
+# These tests are about geometry; the structure does not float on them.
+equilibrium_tolerance = 0.99
 "#;
 
 fn parse(hull: &str) -> Result<Ship, InputError> {
@@ -159,4 +163,84 @@ fn parametric_form_settings_are_checked() {
         &["hull.beam", "only with form"],
     );
     assert_error(&format!("{TWO_STATIONS}\nextra = 1"), &["extra"]);
+}
+
+#[test]
+fn equilibrium_is_checked_against_the_file_tolerance() {
+    let strict = |hull: &str, tol: f64| {
+        let text = format!("{BASE}\n{hull}").replace(
+            "equilibrium_tolerance = 0.99",
+            &format!("equilibrium_tolerance = {tol}"),
+        );
+        Ship::from_toml(&text, Path::new("eq.toml"))
+    };
+    // 25 000 kg/m on a 10 m × 2.5 m box in fresh water: exact balance.
+    let balanced = "[hull]\nform = \"box\"\nbeam = 10.0\ndraft = 2.5\nstations = 11";
+    let e = strict(balanced, 1e-9)
+        .expect("balanced")
+        .equilibrium()
+        .expect("hull");
+    assert!(e.mass_imbalance.abs() < 1e-12 && e.trim_imbalance.abs() < 1e-12);
+    // 2 % too deep: rejected at 1 %, accepted at 3 %, message names both numbers.
+    let deep = balanced.replace("draft = 2.5", "draft = 2.55");
+    let msg = strict(&deep, 0.01).expect_err("imbalanced").to_string();
+    assert!(
+        msg.contains("structure.mass_per_length")
+            && msg.contains("displacement")
+            && msg.contains("-1.961 %"),
+        "{msg}"
+    );
+    assert!(strict(&deep, 0.03).is_ok());
+}
+
+#[test]
+fn conditions_and_frequency_grid_are_validated() {
+    let hull = "[hull]\nform = \"box\"\nbeam = 10.0\ndraft = 2.5";
+    let ok = parse(&format!(
+        "{hull}\n[[condition]]\nspeed_knots = 12.0\nheading_deg = 180.0"
+    ))
+    .expect("valid");
+    let c = ok.conditions[0];
+    assert!(
+        (c.speed - 12.0 * 1852.0 / 3600.0).abs() < 1e-12
+            && (c.heading - std::f64::consts::PI).abs() < 1e-15
+    );
+    assert_error(
+        &format!("{hull}\n[[condition]]\nspeed_knots = nan\nheading_deg = 0.0"),
+        &["condition[0].speed_knots", "NaN"],
+    );
+    assert_error(
+        &format!("{hull}\n[[condition]]\nspeed_knots = 1.0\nheading_deg = inf"),
+        &["condition[0].heading_deg", "inf"],
+    );
+    assert_error(
+        "[[condition]]\nspeed_knots = 1.0\nheading_deg = 0.0",
+        &["condition[0]", "[hull]"],
+    );
+    let grid = |t: &str| {
+        BASE.replace(
+            "[analysis]",
+            &format!("[analysis.frequencies]\n{t}\n\n[analysis]"),
+        )
+    };
+    let msg = Ship::from_toml(
+        &grid("min = 2.0\nmax = 1.0\ncount = 10"),
+        Path::new("f.toml"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(msg.contains("analysis.frequencies.max"), "{msg}");
+    let msg = Ship::from_toml(
+        &grid("min = 0.1\nmax = 1.0\ncount = 1"),
+        Path::new("f.toml"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(msg.contains("analysis.frequencies.count"), "{msg}");
+    let ok = Ship::from_toml(
+        &grid("min = 0.1\nmax = 3.0\ncount = 30"),
+        Path::new("f.toml"),
+    )
+    .expect("valid");
+    assert_eq!(ok.analysis.frequencies.expect("grid").values().len(), 30);
 }

@@ -28,6 +28,8 @@ shear_stiffness = [2e10, 4e10, 2.5e10]
 [analysis]
 elements = 40
 flexible_modes = 4
+# A test hull for reciprocity: its structure does not float on it.
+equilibrium_tolerance = 0.99
 
 [hull]
 draft = 4.0
