@@ -56,6 +56,22 @@ enum Command {
         #[arg(long, default_value_t = 15)]
         count: usize,
     },
+    /// Generalized radiation A_kl, B_kl, restoring C_kl and excitation E_k
+    /// of every mode pair for one condition (default: the file's first
+    /// [[condition]], else 0 kn in head seas).
+    Coefficients {
+        /// Ship file (TOML) with a [hull] table.
+        file: PathBuf,
+        /// Ship speed, knots.
+        #[arg(long, allow_hyphen_values = true)]
+        speed_knots: Option<f64>,
+        /// Wave heading, degrees (180 = head seas).
+        #[arg(long, allow_hyphen_values = true)]
+        heading_deg: Option<f64>,
+        /// JSON on stdout instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -143,6 +159,98 @@ fn run(command: Command) -> Result<String, springing::Error> {
             } else {
                 report::sections::table(&ship, &sections)
             })
+        }
+        Command::Coefficients {
+            file,
+            speed_knots,
+            heading_deg,
+            json,
+        } => {
+            let ship = Ship::from_file(&file)?;
+            let hull = require_hull(&ship)?;
+            let first = ship.conditions.first().copied();
+            let speed = speed_knots.or(first.map(|c| c.speed_knots)).unwrap_or(0.0);
+            let heading = heading_deg
+                .or(first.map(|c| c.heading_deg))
+                .unwrap_or(180.0);
+            for (field, value) in [("--speed-knots", speed), ("--heading-deg", heading)] {
+                if !value.is_finite() {
+                    return Err(springing::InputError::Invalid {
+                        file: file.clone(),
+                        errors: vec![springing::FieldError::new(field, value, "a finite number")],
+                    }
+                    .into());
+                }
+            }
+            let condition = springing::ship::Condition::from_knots_and_degrees(speed, heading);
+            let grid = match &ship.analysis.frequencies {
+                Some(g) => g.clone(),
+                None => springing::ship::FrequencyGrid::new(0.2, 2.0, 20, ["", "", ""]).map_err(
+                    |e| springing::InputError::Invalid {
+                        file: file.clone(),
+                        errors: vec![e],
+                    },
+                )?,
+            };
+            let modes = DryModes::new(&ship.structure, &ship.analysis)?;
+            let floor = springing::strip::coefficients::min_encounter_frequency(
+                ship.gravity,
+                ship.length_pp,
+            );
+            let encounter = springing::strip::coefficients::encounter_grid(
+                &[condition],
+                grid.values(),
+                ship.gravity,
+                floor,
+                grid.values().len().max(20),
+            );
+            let sections = HullSections::new(
+                hull,
+                &encounter,
+                ship.gravity,
+                ship.water_density,
+                &SectionSolver::default(),
+                &progress,
+            )?;
+            let c = springing::strip::coefficients::ConditionCoefficients::new(
+                &modes,
+                hull,
+                &sections,
+                condition,
+                grid.values(),
+                ship.length_pp,
+                ship.water_density,
+                ship.gravity,
+            );
+            Ok(if json {
+                format!("{:#}\n", report::coefficients::json(&ship, &modes, &c))
+            } else {
+                report::coefficients::table(&ship, &modes, &c)
+            })
+        }
+    }
+}
+
+/// The hull of a ship, or the error naming the missing table.
+fn require_hull(ship: &Ship) -> Result<&springing::ship::Hull, springing::InputError> {
+    ship.hull
+        .as_ref()
+        .ok_or_else(|| springing::InputError::Invalid {
+            file: ship.file.clone(),
+            errors: vec![springing::FieldError::new(
+                "hull",
+                "missing",
+                "a [hull] table (see docs/ship-format.md)",
+            )],
+        })
+}
+
+/// Progress of the section solves on stderr.
+fn progress(done: usize, total: usize) {
+    if done % 50 == 0 || done == total {
+        eprint!("\rsections: {done}/{total} section solves");
+        if done == total {
+            eprintln!();
         }
     }
 }

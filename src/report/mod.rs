@@ -3,6 +3,7 @@
 //! of THEORY.md §1 ([`crate::conventions::CONVENTIONS`]).
 
 pub mod check;
+pub mod coefficients;
 pub mod modes;
 pub mod sections;
 

@@ -26,7 +26,7 @@ use num_complex::Complex64;
 pub struct Encounter {
     /// Wave (absolute) frequency ω₀, rad/s.
     pub omega_wave: f64,
-    /// Encounter frequency ω_e, rad/s (> 0 here).
+    /// Encounter frequency ω_e, rad/s (any sign; |ω_e| > 0).
     pub omega_encounter: f64,
     /// Wavenumber k, rad/m.
     pub wavenumber: f64,
@@ -49,8 +49,10 @@ pub fn sectional_diffraction(
 ) -> Vec<Complex64> {
     let sin_beta = e.heading.sin();
     let grid = &sections.omega;
-    // Window of grid points around ω_e for the local interpolation.
-    let j = grid.partition_point(|&w| w < e.omega_encounter);
+    // Sections are solved at |ω_e|; at negative ω_e the contour potential
+    // (and so I) is the complex conjugate of the one at |ω_e|.
+    let w_abs = e.omega_encounter.abs();
+    let j = grid.partition_point(|&w| w < w_abs);
     let lo = j.saturating_sub(3);
     let hi = (lo + 6).min(grid.len());
     let lo = hi.saturating_sub(6);
@@ -63,8 +65,9 @@ pub fn sectional_diffraction(
             .collect();
         let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
         let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
-        re.push(r.at(e.omega_encounter));
-        im.push(i.at(e.omega_encounter));
+        re.push(r.at(w_abs));
+        let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
+        im.push(sign * i.at(w_abs));
     }
     let (re, im) = (Pchip::new(xs.clone(), re), Pchip::new(xs, im));
     let factor = density * gravity * e.omega_encounter / e.omega_wave;

@@ -14,6 +14,7 @@
 //! - [`tabulated`]: that interface over computed hull sections (PCHIP);
 //! - [`excitation`]: Froude–Krylov excitation E_k^FK (diffraction follows).
 
+pub mod coefficients;
 pub mod diffraction;
 pub mod excitation;
 pub mod quadrature;

@@ -26,8 +26,9 @@ pub struct GeneralizedRadiation {
 }
 
 impl GeneralizedRadiation {
-    /// Coefficients at encounter frequency `omega` (> 0) and speed `speed`
-    /// (m/s, any sign).
+    /// Coefficients at encounter frequency `omega` (any sign, |ω| > 0; A
+    /// and B are even in ω, and the sections are evaluated at |ω|) and
+    /// speed `speed` (m/s, any sign).
     pub fn new(
         q: &HullQuadrature,
         sections: &dyn SectionalCoefficients,
@@ -38,7 +39,7 @@ impl GeneralizedRadiation {
         let (u, u2w2) = (speed, speed * speed / (omega * omega));
         let mut a = DMatrix::zeros(n, n);
         let mut b = DMatrix::zeros(n, n);
-        let (added, damping) = sections.profile(&q.x, omega);
+        let (added, damping) = sections.profile(&q.x, omega.abs());
         for i in 0..q.x.len() {
             let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
             let (am, dm) = (added[i], damping[i]);

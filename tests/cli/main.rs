@@ -271,3 +271,95 @@ fn no_nan_on_any_shipped_hull_from_very_long_to_very_short_waves() {
     }
     assert!(checked >= 2, "expected the shipped hulls");
 }
+
+fn coefficients_json(args: &[&str]) -> serde_json::Value {
+    let out = springing(&[&["coefficients"], args, &["--json"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+fn all_finite(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        serde_json::Value::Array(a) => a.iter().all(all_finite),
+        serde_json::Value::Null => false,
+        _ => true,
+    }
+}
+
+#[test]
+fn coefficients_json_has_the_documented_shape() {
+    let barge = ship_path("box-barge.toml");
+    let v = coefficients_json(&[&barge, "--speed-knots", "8", "--heading-deg", "180"]);
+    let modes = v["modes"].as_array().expect("modes");
+    assert_eq!(modes[0], "heave");
+    assert_eq!(modes[2], "2-node");
+    let n = modes.len();
+    let nf = v["omega_wave"].as_array().expect("omega_wave").len();
+    assert_eq!(
+        v["omega_encounter"]
+            .as_array()
+            .expect("omega_encounter")
+            .len(),
+        nf
+    );
+    for key in ["added_mass", "damping"] {
+        let a = v[key].as_array().expect(key);
+        assert_eq!(a.len(), nf);
+        assert!(a.iter().all(|m| m.as_array().is_some_and(|r| r.len() == n
+            && r.iter()
+                .all(|row| row.as_array().is_some_and(|c| c.len() == n)))));
+    }
+    assert_eq!(v["restoring"].as_array().expect("restoring").len(), n);
+    for key in ["froude_krylov", "diffraction", "total"] {
+        let e = v["excitation"][key].as_array().expect(key);
+        assert_eq!(e.len(), nf);
+        assert!(e.iter().all(|f| f.as_array().is_some_and(
+            |r| r.len() == n && r.iter().all(|c| c.as_array().is_some_and(|p| p.len() == 2))
+        )));
+    }
+    assert!(all_finite(&v["added_mass"]) && all_finite(&v["excitation"]));
+    // Heave restoring of the box is ρ g B L.
+    let c00 = v["restoring"][0][0].as_f64().expect("number");
+    assert!((c00 - 1000.0 * 9.81 * 10.0 * 100.0).abs() < 1e-6 * c00);
+}
+
+/// Following and quartering seas at speed (β = 0°, 45°): ω_e passes through
+/// zero and turns negative on the default grid; every value finite.
+#[test]
+fn following_and_quartering_seas_at_speed_stay_finite() {
+    let wigley = ship_path("wigley.toml");
+    for heading in ["0", "45"] {
+        let v = coefficients_json(&[&wigley, "--speed-knots", "15", "--heading-deg", heading]);
+        let we: Vec<f64> = v["omega_encounter"]
+            .as_array()
+            .expect("we")
+            .iter()
+            .map(|x| x.as_f64().expect("number"))
+            .collect();
+        if heading == "0" {
+            assert!(
+                we.iter().any(|&w| w < 0.0) && we.iter().any(|&w| w > 0.0),
+                "{we:?}"
+            );
+        }
+        for key in ["added_mass", "damping", "restoring", "excitation"] {
+            assert!(all_finite(&v[key]), "heading {heading}: {key}");
+        }
+    }
+}
+
+#[test]
+fn coefficients_reject_bad_conditions() {
+    let barge = ship_path("box-barge.toml");
+    for (flag, value) in [("--heading-deg", "nan"), ("--speed-knots", "inf")] {
+        let out = springing(&["coefficients", &barge, flag, value]);
+        assert_eq!(out.status.code(), Some(1), "{flag} {value}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(flag) && out.stdout.is_empty(), "{err}");
+    }
+}
