@@ -93,12 +93,12 @@ pub fn table(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients) -> String
                 ""
             }
         );
-        for k in 0..n {
+        for (k, name) in names.iter().enumerate() {
             let e = f.froude_krylov[k] + f.diffraction[k];
             let _ = writeln!(
                 out,
                 "  {:<8} A {:>12.5e}  B {:>12.5e}  |E| {:>12.5e}",
-                names[k],
+                name,
                 f.radiation.added_mass[(k, k)],
                 f.radiation.damping[(k, k)],
                 e.norm()

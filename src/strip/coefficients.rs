@@ -93,7 +93,7 @@ pub fn encounter_grid(
             hi = hi.max(we);
         }
     }
-    if !(hi > lo) {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
         hi = lo * 1.5 + floor;
     }
     let count = count.max(2);
