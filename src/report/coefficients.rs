@@ -23,7 +23,6 @@ fn complex(v: &[Complex64]) -> Value {
 
 /// The JSON document of `springing coefficients --json`.
 pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients) -> Value {
-    let p = Provenance::of(ship);
     let f = &c.frequencies;
     let total: Vec<Value> = f
         .iter()
@@ -37,30 +36,28 @@ pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients) -> Value {
             complex(&t)
         })
         .collect();
-    json!({
-        "conventions": p.conventions,
-        "engine_version": p.engine_version,
-        "input_file": p.input_file,
-        "input_sha256": p.input_sha256,
-        "ship": ship.name,
-        "speed_knots": c.condition.speed_knots,
-        "heading_deg": c.condition.heading_deg,
-        "units": {"omega": "rad/s", "added_mass": "kg (per unit modal coordinates)",
-                  "damping": "kg/s", "restoring": "N/m", "excitation": "N per unit wave amplitude and modal coordinate",
-                  "indexing": "[frequency][k][l] and [frequency][k]; complex values as [re, im]"},
-        "modes": (0..modes.modes.len()).map(|r| mode_name(modes, r)).collect::<Vec<_>>(),
-        "omega_wave": f.iter().map(|x| x.omega_wave).collect::<Vec<_>>(),
-        "omega_encounter": f.iter().map(|x| x.omega_encounter).collect::<Vec<_>>(),
-        "encounter_floored": f.iter().map(|x| x.encounter_floored).collect::<Vec<_>>(),
-        "added_mass": f.iter().map(|x| matrix(&x.radiation.added_mass)).collect::<Vec<_>>(),
-        "damping": f.iter().map(|x| matrix(&x.radiation.damping)).collect::<Vec<_>>(),
-        "restoring": matrix(&c.restoring),
-        "excitation": {
-            "froude_krylov": f.iter().map(|x| complex(&x.froude_krylov)).collect::<Vec<_>>(),
-            "diffraction": f.iter().map(|x| complex(&x.diffraction)).collect::<Vec<_>>(),
-            "total": total,
-        },
-    })
+    Provenance::document(
+        ship,
+        json!({
+            "speed_knots": c.condition.speed_knots,
+            "heading_deg": c.condition.heading_deg,
+            "units": {"omega": "rad/s", "added_mass": "kg (per unit modal coordinates)",
+                      "damping": "kg/s", "restoring": "N/m", "excitation": "N per unit wave amplitude and modal coordinate",
+                      "indexing": "[frequency][k][l] and [frequency][k]; complex values as [re, im]"},
+            "modes": (0..modes.modes.len()).map(|r| mode_name(modes, r)).collect::<Vec<_>>(),
+            "omega_wave": f.iter().map(|x| x.omega_wave).collect::<Vec<_>>(),
+            "omega_encounter": f.iter().map(|x| x.omega_encounter).collect::<Vec<_>>(),
+            "encounter_floored": f.iter().map(|x| x.encounter_floored).collect::<Vec<_>>(),
+            "added_mass": f.iter().map(|x| matrix(&x.radiation.added_mass)).collect::<Vec<_>>(),
+            "damping": f.iter().map(|x| matrix(&x.radiation.damping)).collect::<Vec<_>>(),
+            "restoring": matrix(&c.restoring),
+            "excitation": {
+                "froude_krylov": f.iter().map(|x| complex(&x.froude_krylov)).collect::<Vec<_>>(),
+                "diffraction": f.iter().map(|x| complex(&x.diffraction)).collect::<Vec<_>>(),
+                "total": total,
+            },
+        }),
+    )
 }
 
 /// A short readable table: diagonal terms and excitation magnitudes.

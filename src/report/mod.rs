@@ -43,6 +43,24 @@ impl Provenance {
         }
     }
 
+    /// A JSON output document: the provenance keys (`conventions`,
+    /// `engine_version`, `input_file`, `input_sha256`, `ship`) followed by
+    /// the keys of `body` (an object).
+    pub fn document(ship: &Ship, body: serde_json::Value) -> serde_json::Value {
+        let p = Provenance::of(ship);
+        let mut doc = serde_json::json!({
+            "conventions": p.conventions,
+            "engine_version": p.engine_version,
+            "input_file": p.input_file,
+            "input_sha256": p.input_sha256,
+            "ship": ship.name,
+        });
+        if let (Some(d), serde_json::Value::Object(b)) = (doc.as_object_mut(), body) {
+            d.extend(b);
+        }
+        doc
+    }
+
     /// The provenance as `# `-prefixed header lines for text outputs.
     pub fn header(&self) -> String {
         format!(

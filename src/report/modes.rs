@@ -17,30 +17,27 @@ pub fn mode_name(modes: &DryModes, r: usize) -> String {
 
 /// The JSON document of `springing modes --json`.
 pub fn json(ship: &Ship, modes: &DryModes) -> Value {
-    let p = Provenance::of(ship);
-    json!({
-        "conventions": p.conventions,
-        "engine_version": p.engine_version,
-        "input_file": p.input_file,
-        "input_sha256": p.input_sha256,
-        "ship": ship.name,
-        "units": {"x": "m from AP", "omega": "rad/s", "frequency_hz": "Hz",
-                  "generalized_mass": "kg", "deflection": "1", "rotation": "rad/m",
-                  "bending_moment": "N m per unit modal coordinate (hogging +)",
-                  "shear_force": "N per unit modal coordinate"},
-        "elements": modes.beam.mesh.element_count(),
-        "total_mass": modes.total_mass,
-        "centre_of_gravity": modes.centre_of_gravity,
-        "shear_cutoff_omega": modes.shear_cutoff,
-        "x": modes.x(),
-        "modes": modes.modes.iter().map(|m| {
-            let mut v = serde_json::to_value(m).unwrap_or(Value::Null);
-            if let Value::Object(o) = &mut v {
-                o.insert("name".into(), Value::String(mode_name(modes, m.index)));
-            }
-            v
-        }).collect::<Vec<_>>(),
-    })
+    Provenance::document(
+        ship,
+        json!({
+            "units": {"x": "m from AP", "omega": "rad/s", "frequency_hz": "Hz",
+                      "generalized_mass": "kg", "deflection": "1", "rotation": "rad/m",
+                      "bending_moment": "N m per unit modal coordinate (hogging +)",
+                      "shear_force": "N per unit modal coordinate"},
+            "elements": modes.beam.mesh.element_count(),
+            "total_mass": modes.total_mass,
+            "centre_of_gravity": modes.centre_of_gravity,
+            "shear_cutoff_omega": modes.shear_cutoff,
+            "x": modes.x(),
+            "modes": modes.modes.iter().map(|m| {
+                let mut v = serde_json::to_value(m).unwrap_or(Value::Null);
+                if let Value::Object(o) = &mut v {
+                    o.insert("name".into(), Value::String(mode_name(modes, m.index)));
+                }
+                v
+            }).collect::<Vec<_>>(),
+        }),
+    )
 }
 
 /// The readable table of `springing modes`.

@@ -9,21 +9,18 @@ use std::fmt::Write;
 
 /// The JSON document of `springing sections --json`.
 pub fn json(ship: &Ship, sections: &HullSections) -> Value {
-    let p = Provenance::of(ship);
-    json!({
-        "conventions": p.conventions,
-        "engine_version": p.engine_version,
-        "input_file": p.input_file,
-        "input_sha256": p.input_sha256,
-        "ship": ship.name,
-        "units": {"x": "m from AP", "omega": "rad/s", "beam": "m", "draft": "m", "area": "m2",
-                  "added_mass": "kg/m", "damping": "kg/(m s)",
-                  "wave_amplitude_ratio": "radiated wave amplitude per unit heave amplitude, each side",
-                  "added_mass_infinite": "kg/m"},
-        "definition": "heave force per unit length f = -(-omega^2 a + i omega b) zeta for motion zeta exp(i omega t)",
-        "omega": sections.omega,
-        "stations": sections.stations,
-    })
+    Provenance::document(
+        ship,
+        json!({
+            "units": {"x": "m from AP", "omega": "rad/s", "beam": "m", "draft": "m", "area": "m2",
+                      "added_mass": "kg/m", "damping": "kg/(m s)",
+                      "wave_amplitude_ratio": "radiated wave amplitude per unit heave amplitude, each side",
+                      "added_mass_infinite": "kg/m"},
+            "definition": "heave force per unit length f = -(-omega^2 a + i omega b) zeta for motion zeta exp(i omega t)",
+            "omega": sections.omega,
+            "stations": sections.stations,
+        }),
+    )
 }
 
 /// The readable table of `springing sections`.
