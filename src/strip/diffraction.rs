@@ -99,3 +99,62 @@ pub fn diffraction_excitation(
         })
         .collect()
 }
+
+/// Sectional diffraction force by the relative-motion route with the
+/// Smith mean depth (THEORY.md §6, route 2; M 4-91):
+/// f^D = (iω_e)(iω₀) e^{−k d̄} e^{−ik(x − x_m) cos β} m̃(x),
+/// m̃ = a + b/(iω_e), e^{−k d̄} = F(x; k, β = 180°)/B(x). It approaches
+/// route 1 as the waves get long (both tend to −ω² m̃ at zero speed).
+pub fn relative_motion_sectional_diffraction(
+    q: &HullQuadrature,
+    hull: &crate::ship::Hull,
+    table: &dyn super::sectional::SectionalCoefficients,
+    e: &Encounter,
+) -> Vec<Complex64> {
+    use crate::sections::froude_krylov::froude_krylov_integral;
+    use crate::sections::geometry::SectionShape;
+    let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
+    let attenuation: Vec<f64> = hull
+        .stations
+        .iter()
+        .map(|s| {
+            let b = s.beam();
+            if s.contour.is_empty() || b <= 0.0 {
+                0.0
+            } else {
+                froude_krylov_integral(&SectionShape::new(s.contour.clone()), e.wavenumber, 0.0) / b
+            }
+        })
+        .collect();
+    let attenuation = Pchip::new(xs, attenuation);
+    let we = e.omega_encounter;
+    let (a, b) = table.profile(&q.x, we.abs());
+    q.x.iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let m = Complex64::new(a[i], -b[i] / we); // a + b/(iω_e)
+            let phase = Complex64::from_polar(1.0, -e.wavenumber * (x - e.x_mid) * e.heading.cos());
+            -we * e.omega_wave * attenuation.at(x) * phase * m
+        })
+        .collect()
+}
+
+/// E_k^D by route 2 (see [`relative_motion_sectional_diffraction`]).
+pub fn relative_motion_diffraction_excitation(
+    q: &HullQuadrature,
+    hull: &crate::ship::Hull,
+    table: &dyn super::sectional::SectionalCoefficients,
+    e: &Encounter,
+) -> Vec<Complex64> {
+    let f = relative_motion_sectional_diffraction(q, hull, table, e);
+    let speed_term = Complex64::new(0.0, -e.speed / e.omega_encounter);
+    (0..q.modes())
+        .map(|k| {
+            q.weight
+                .iter()
+                .enumerate()
+                .map(|(i, w)| w * (q.shape[i][k] + speed_term * q.slope[i][k]) * f[i])
+                .sum()
+        })
+        .collect()
+}

@@ -144,3 +144,41 @@ fn rigid_pitch_diffraction_has_the_stf_speed_factor() {
     let heave: Complex64 = q.weight.iter().zip(&f).map(|(w, fd)| w * fd).sum();
     assert!((engine[0] - heave).norm() <= 1e-10 * heave.norm());
 }
+
+/// Route 2 (relative motion with the Smith mean depth) approaches route 1
+/// (sectional Haskind) as the waves get long (zero speed, beam seas,
+/// heave of the Wigley hull): the relative gap must fall monotonically
+/// with ω and be below 5 % at the longest waves.
+#[test]
+fn relative_motion_route_approaches_haskind_in_long_waves() {
+    use springing::strip::diffraction::relative_motion_diffraction_excitation;
+    use springing::strip::tabulated::TabulatedSections;
+    let (ship, modes) = shipped("wigley.toml");
+    let hull = ship.hull.as_ref().expect("hull");
+    let (g, rho) = (ship.gravity, ship.water_density);
+    let omega = vec![0.2, 0.4, 0.8, 1.2];
+    let sections = HullSections::new(hull, &omega, g, rho, &SectionSolver::default(), &|_, _| {})
+        .expect("solves");
+    let table = TabulatedSections::new(&sections);
+    let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
+    let q = HullQuadrature::new(&modes, xs[0], xs[xs.len() - 1], &xs);
+    let gaps: Vec<f64> = omega
+        .iter()
+        .map(|&w| {
+            let e = Encounter {
+                omega_wave: w,
+                omega_encounter: w,
+                wavenumber: w * w / g,
+                heading: std::f64::consts::FRAC_PI_2,
+                speed: 0.0,
+                x_mid: 50.0,
+            };
+            let r1 = diffraction_excitation(&q, &sections, &e, rho, g)[0];
+            let r2 = relative_motion_diffraction_excitation(&q, hull, &table, &e)[0];
+            (r1 - r2).norm() / r1.norm()
+        })
+        .collect();
+    eprintln!("route 2 vs route 1 (heave), omega {omega:?}: relative gap {gaps:?}");
+    assert!(gaps.windows(2).all(|w| w[0] < w[1]), "{gaps:?}");
+    assert!(gaps[0] < 0.05, "{gaps:?}");
+}

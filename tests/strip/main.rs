@@ -1,5 +1,6 @@
 //! Tests of the strip-theory stage (`src/strip`).
 
+mod convergence;
 mod diffraction;
 mod excitation;
 mod radiation;
