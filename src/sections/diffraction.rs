@@ -59,19 +59,31 @@ pub fn haskind_integral(
     k: f64,
     sin_beta: f64,
 ) -> Complex64 {
+    haskind_with_weights(&haskind_weights(mesh, k, sin_beta), potential)
+}
+
+/// The panel weights 2 ∂/∂n[e^{kz} cos(k y sin β)] L of the Haskind
+/// integral on `mesh` (reusable for every potential on the same mesh).
+pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64) -> Vec<f64> {
     let ks = k * sin_beta;
-    2.0 * mesh
-        .body
+    mesh.body
         .iter()
-        .zip(potential)
-        .map(|(p, phi3)| {
+        .map(|p| {
             let [y, z] = p.midpoint();
             let n = p.normal();
-            let dn =
-                k * (k * z).exp() * (-sin_beta * (ks * y).sin() * n[0] + (ks * y).cos() * n[1]);
-            phi3 * dn * p.length()
+            let (sin, cos) = (ks * y).sin_cos();
+            2.0 * k * (k * z).exp() * (-sin_beta * sin * n[0] + cos * n[1]) * p.length()
         })
-        .sum::<Complex64>()
+        .collect()
+}
+
+/// Σ φ₃ w over the body panels.
+pub fn haskind_with_weights(weights: &[f64], potential: &[Complex64]) -> Complex64 {
+    weights
+        .iter()
+        .zip(potential)
+        .map(|(w, phi3)| phi3 * *w)
+        .sum()
 }
 
 /// Beam-sea heave excitation of `shape` on `mesh` at wave frequency `omega`.

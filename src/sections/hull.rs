@@ -4,7 +4,8 @@
 //! computed by the same sequential code).
 
 use super::coefficients::{SectionSolution, SectionSolver};
-use super::diffraction::haskind_integral;
+use super::diffraction::{haskind_integral, haskind_weights, haskind_with_weights};
+use super::geometry::SectionMesh;
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
@@ -149,6 +150,45 @@ impl HullSections {
             solutions,
             shape_of,
         })
+    }
+
+    /// [`HullSections::haskind`] at the grid frequencies `frequencies` of one
+    /// station, computing the panel weights once per distinct mesh (meshes
+    /// coincide across neighbouring frequencies except where the
+    /// wave-resolution rule refines them).
+    pub fn haskind_window(
+        &self,
+        station: usize,
+        frequencies: std::ops::Range<usize>,
+        k: f64,
+        sin_beta: f64,
+    ) -> Vec<Complex64> {
+        let row = &self.solutions[self.shape_of[station]];
+        let mut cache: Vec<(&SectionMesh, Vec<f64>)> = Vec::new();
+        let mut out = Vec::with_capacity(frequencies.len());
+        for f in frequencies {
+            let Some(s) = &row[f] else {
+                out.push(Complex64::new(0.0, 0.0));
+                continue;
+            };
+            let pairs = std::iter::once((&s.fine.1, &s.fine.0.potential, 2.0_f64))
+                .chain(s.coarse.as_ref().map(|(r, m)| (m, &r.potential, -1.0)));
+            let mut value = Complex64::new(0.0, 0.0);
+            let single = s.coarse.is_none();
+            for (mesh, potential, factor) in pairs {
+                let pos = match cache.iter().position(|(m, _)| *m == mesh) {
+                    Some(i) => i,
+                    None => {
+                        cache.push((mesh, haskind_weights(mesh, k, sin_beta)));
+                        cache.len() - 1
+                    }
+                };
+                let factor = if single { 1.0 } else { factor };
+                value += factor * haskind_with_weights(&cache[pos].1, potential);
+            }
+            out.push(value);
+        }
+        out
     }
 
     /// The sectional Haskind integral I (see

@@ -60,9 +60,7 @@ pub fn sectional_diffraction(
     let xs: Vec<f64> = sections.stations.iter().map(|s| s.x).collect();
     let (mut re, mut im) = (Vec::with_capacity(xs.len()), Vec::with_capacity(xs.len()));
     for s in 0..xs.len() {
-        let values: Vec<Complex64> = (lo..hi)
-            .map(|f| sections.haskind(s, f, e.wavenumber, sin_beta))
-            .collect();
+        let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
         let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
         let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
         re.push(r.at(w_abs));
