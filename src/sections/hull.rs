@@ -4,7 +4,7 @@
 //! computed by the same sequential code).
 
 use super::coefficients::{SectionSolution, SectionSolver};
-use super::diffraction::{haskind_integral, haskind_weights, haskind_with_weights};
+use super::diffraction::{haskind_weights, haskind_with_weights};
 use super::geometry::SectionMesh;
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
@@ -202,9 +202,6 @@ impl HullSections {
         k: f64,
         sin_beta: f64,
     ) -> Complex64 {
-        match &self.solutions[self.shape_of[station]][frequency_index] {
-            Some(s) => s.combine(|r, m| haskind_integral(m, &r.potential, k, sin_beta)),
-            None => Complex64::new(0.0, 0.0),
-        }
+        self.haskind_window(station, frequency_index..frequency_index + 1, k, sin_beta)[0]
     }
 }
