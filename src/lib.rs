@@ -23,6 +23,8 @@ pub mod error;
 pub mod interpolation;
 pub mod quadrature;
 pub mod report;
+pub mod response;
+pub mod seas;
 pub mod sections;
 pub mod ship;
 pub mod strip;

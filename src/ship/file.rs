@@ -21,6 +21,86 @@ pub struct ShipFile {
     /// `[[condition]]`: operating conditions (optional).
     #[serde(default)]
     pub condition: Vec<ConditionTable>,
+    /// `[[sea_state]]`: irregular seas (optional).
+    #[serde(default)]
+    pub sea_state: Vec<SeaStateTable>,
+    /// `[fatigue]`: S-N data and section moduli (optional).
+    pub fatigue: Option<FatigueTable>,
+}
+
+/// Spectrum family names of `sea_state[].spectrum`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpectrumKind {
+    /// One-parameter Pierson–Moskowitz.
+    PiersonMoskowitz,
+    /// Two-parameter ITTC / Bretschneider.
+    Ittc,
+    /// JONSWAP.
+    Jonswap,
+}
+
+/// `[[sea_state]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStateTable {
+    /// Name.
+    pub name: String,
+    /// Spectrum family.
+    pub spectrum: SpectrumKind,
+    /// H_s, m.
+    pub significant_height: f64,
+    /// T_p, s.
+    pub peak_period: Option<f64>,
+    /// T_z, s (ittc only).
+    pub zero_crossing_period: Option<f64>,
+    /// γ (jonswap only; default 3.3).
+    pub gamma: Option<f64>,
+    /// s of cos^{2s} spreading (default 0, long-crested).
+    pub spreading_exponent: Option<f64>,
+    /// Duration for extremes, hours (default 3).
+    pub duration_hours: Option<f64>,
+}
+
+/// `[fatigue]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FatigueTable {
+    /// Section modulus at midship, m³.
+    pub section_modulus: f64,
+    /// Stress concentration factor (default 1).
+    pub stress_concentration: Option<f64>,
+    /// `[fatigue.sn_curve]`.
+    pub sn_curve: SnCurveTable,
+    /// `[[fatigue.location]]`: further places.
+    #[serde(default)]
+    pub location: Vec<FatigueLocationTable>,
+}
+
+/// `[fatigue.sn_curve]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SnCurveTable {
+    /// Slope m.
+    pub m: f64,
+    /// log10 a, S in MPa.
+    pub log_a: f64,
+    /// Cycles at the knee.
+    pub knee_cycles: Option<f64>,
+    /// Slope below the knee (default m + 2).
+    pub m_after_knee: Option<f64>,
+}
+
+/// `[[fatigue.location]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FatigueLocationTable {
+    /// Name.
+    pub name: String,
+    /// x, m from the AP.
+    pub x: f64,
+    /// Section modulus, m³.
+    pub section_modulus: f64,
 }
 
 /// `[[condition]]`.
@@ -167,4 +247,12 @@ pub struct AnalysisTable {
     /// Largest accepted relative imbalance of mass against displacement and
     /// of x_G against x_B (as a fraction of L_pp); default 0.01.
     pub equilibrium_tolerance: Option<f64>,
+    /// Apply the 3-D correction J_n to the flexible-mode added mass
+    /// (default true).
+    pub three_d_correction: Option<bool>,
+    /// Number of encounter frequencies on which the sections are solved
+    /// (default 80).
+    pub section_frequencies: Option<usize>,
+    /// Refine the frequency grid around the wet resonances (default true).
+    pub refine_resonances: Option<bool>,
 }

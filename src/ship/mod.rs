@@ -12,11 +12,15 @@ mod distribution;
 mod file;
 mod frequencies;
 mod hull;
+mod seas;
 mod validate;
 
 pub use distribution::{LinearPiece, PiecewiseLinear};
 pub use frequencies::FrequencyGrid;
 pub use hull::{Hull, Station};
+pub use seas::{
+    ittc_peak_to_zero_crossing, Fatigue, FatigueLocation, SeaState, SnCurve, SpectrumShape,
+};
 
 use crate::error::InputError;
 use std::path::{Path, PathBuf};
@@ -29,6 +33,8 @@ pub const DEFAULT_FLEXIBLE_MODES: usize = 6;
 pub const DEFAULT_GRAVITY: f64 = 9.81;
 /// Default equilibrium tolerance (fraction).
 pub const DEFAULT_EQUILIBRIUM_TOLERANCE: f64 = 0.01;
+/// Default number of encounter frequencies of the section solves.
+pub const DEFAULT_SECTION_FREQUENCIES: usize = 80;
 
 /// A validated ship (SI units throughout, x from the AP).
 #[derive(Debug, Clone)]
@@ -51,6 +57,10 @@ pub struct Ship {
     pub hull: Option<Hull>,
     /// Operating conditions.
     pub conditions: Vec<Condition>,
+    /// Irregular sea states.
+    pub sea_states: Vec<SeaState>,
+    /// Fatigue data, if given.
+    pub fatigue: Option<Fatigue>,
 }
 
 /// One operating condition.
@@ -158,6 +168,12 @@ pub struct Analysis {
     pub frequencies: Option<FrequencyGrid>,
     /// Largest accepted equilibrium imbalance (fraction).
     pub equilibrium_tolerance: f64,
+    /// Apply the 3-D correction J_n to flexible-mode added mass.
+    pub three_d_correction: bool,
+    /// Encounter frequencies on which the sections are solved.
+    pub section_frequencies: usize,
+    /// Refine the frequency grid around the wet resonances.
+    pub refine_resonances: bool,
 }
 
 impl Structure {

@@ -4,6 +4,7 @@ use super::file::{ScalarOrList, ShipFile};
 use super::{
     Analysis, FrequencyGrid, ModalDamping, PiecewiseLinear, PointMass, Ship, Structure,
     DEFAULT_ELEMENTS, DEFAULT_EQUILIBRIUM_TOLERANCE, DEFAULT_FLEXIBLE_MODES, DEFAULT_GRAVITY,
+    DEFAULT_SECTION_FREQUENCIES,
 };
 use crate::error::{FieldError, InputError};
 use std::path::Path;
@@ -384,6 +385,34 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         }
     }
 
+    let section_frequencies = raw
+        .analysis
+        .section_frequencies
+        .unwrap_or(DEFAULT_SECTION_FREQUENCIES);
+    if !(8..=2000).contains(&section_frequencies) {
+        p.push(
+            "analysis.section_frequencies",
+            section_frequencies,
+            "a number of encounter frequencies from 8 to 2000",
+        );
+    }
+    let sea_states = super::seas::sea_states(&raw.sea_state, gravity, &mut p.0);
+    if !raw.sea_state.is_empty() && raw.hull.is_none() {
+        p.push(
+            "sea_state",
+            "given",
+            "a [hull] table: sea states need the hull geometry",
+        );
+    }
+    let fatigue = raw.fatigue.as_ref().and_then(|f| {
+        let span = if x_ok {
+            (st.x[0], st.x[n - 1])
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        };
+        super::seas::fatigue(f, 0.5 * s.length_pp, span, &mut p.0)
+    });
+
     if !p.0.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
@@ -411,9 +440,14 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
             flexible_modes,
             frequencies,
             equilibrium_tolerance,
+            three_d_correction: raw.analysis.three_d_correction.unwrap_or(true),
+            section_frequencies,
+            refine_resonances: raw.analysis.refine_resonances.unwrap_or(true),
         },
         hull,
         conditions,
+        sea_states,
+        fatigue,
     };
     check_equilibrium(&ship)?;
     Ok(ship)

@@ -10,14 +10,24 @@
 //! at |ω_e|; |ω_e| is floored at [`min_encounter_frequency`] so that the
 //! U/ω_e terms stay finite (the strip-theory speed terms are not valid as
 //! ω_e → 0 in any case, and such points are flagged in the output).
+//!
+//! [`StripModel`] holds everything that does not depend on the frequency
+//! (quadrature, sectional interpolants, station contours, C_kl, the 3-D
+//! correction factors); [`StripModel::sectional_loads`] gives the sectional
+//! quantities of one frequency at the quadrature points, from which both
+//! the generalized coefficients and the force-summation loads of the
+//! response stage are formed.
 
-use super::diffraction::{diffraction_excitation, Encounter};
-use super::excitation::froude_krylov_excitation;
+use super::diffraction::{sectional_diffraction, speed_moment, Encounter};
+use super::excitation::{froude_krylov_sectional, station_integrals, station_shapes};
 use super::quadrature::HullQuadrature;
 use super::radiation::GeneralizedRadiation;
 use super::restoring::restoring;
+use super::sectional::SectionalCoefficients;
 use super::tabulated::TabulatedSections;
+use super::three_d;
 use crate::beam::DryModes;
+use crate::sections::geometry::SectionShape;
 use crate::sections::hull::HullSections;
 use crate::ship::{Condition, Hull};
 use nalgebra::DMatrix;
@@ -55,7 +65,8 @@ pub struct FrequencyCoefficients {
     pub omega_encounter: f64,
     /// True where |ω₀ − k U cos β| was below the floor.
     pub encounter_floored: bool,
-    /// A_kl(ω_e), B_kl(ω_e).
+    /// A_kl(ω_e), B_kl(ω_e) (A with the 3-D correction when the model
+    /// has one).
     pub radiation: GeneralizedRadiation,
     /// E_k^FK per unit wave amplitude.
     pub froude_krylov: Vec<Complex64>,
@@ -102,9 +113,227 @@ pub fn encounter_grid(
         .collect()
 }
 
+/// Sectional quantities of one frequency at the quadrature points.
+#[derive(Debug, Clone)]
+pub struct SectionalLoads {
+    /// The wave seen by the ship.
+    pub encounter: Encounter,
+    /// True where |ω_e| was floored.
+    pub encounter_floored: bool,
+    /// a(x_q, |ω_e|), kg/m (2-D strip values, no 3-D correction).
+    pub added_mass: Vec<f64>,
+    /// b(x_q, |ω_e|), kg/(m s).
+    pub damping: Vec<f64>,
+    /// Sectional Froude–Krylov force ρ g F e^{−ik(x−x_m) cos β}, N/m.
+    pub froude_krylov: Vec<Complex64>,
+    /// Sectional diffraction force f^D, N/m (its speed term is
+    /// [`speed_moment`]).
+    pub diffraction: Vec<Complex64>,
+}
+
+/// The frequency-independent part of the strip-theory model of one ship.
+pub struct StripModel<'a> {
+    /// Quadrature along the hull with the mode shapes.
+    pub quadrature: HullQuadrature,
+    /// Waterline breadth B(x_q), m.
+    pub breadth: Vec<f64>,
+    /// C_kl.
+    pub restoring: DMatrix<f64>,
+    /// J of every mode (1 for rigid modes, and for all when the correction
+    /// is off).
+    pub added_mass_factors: Vec<f64>,
+    sections: &'a HullSections,
+    table: TabulatedSections,
+    shapes: Vec<Option<SectionShape>>,
+    station_x: Vec<f64>,
+    length_pp: f64,
+    density: f64,
+    gravity: f64,
+}
+
+impl<'a> StripModel<'a> {
+    /// The model of `hull` with dry modes `modes` and solved `sections`;
+    /// the quadrature breaks at every station and at `cuts` (where the
+    /// response stage sums forces); `added_mass_factors` are the J_n of
+    /// every mode (see [`three_d`]; `None` = no correction).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        modes: &DryModes,
+        hull: &Hull,
+        sections: &'a HullSections,
+        cuts: &[f64],
+        added_mass_factors: Option<Vec<f64>>,
+        length_pp: f64,
+        density: f64,
+        gravity: f64,
+    ) -> StripModel<'a> {
+        let table = TabulatedSections::new(sections);
+        let station_x: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
+        let mut breaks = station_x.clone();
+        breaks.extend_from_slice(cuts);
+        let mut quadrature = HullQuadrature::new(
+            modes,
+            station_x[0],
+            station_x[station_x.len() - 1],
+            &breaks,
+        );
+        quadrature.add_probes(modes, cuts);
+        let breadth = quadrature.x.iter().map(|&x| table.breadth(x)).collect();
+        StripModel {
+            restoring: restoring(&quadrature, &table, density, gravity),
+            breadth,
+            added_mass_factors: added_mass_factors.unwrap_or_else(|| vec![1.0; modes.modes.len()]),
+            quadrature,
+            sections,
+            shapes: station_shapes(hull),
+            table,
+            station_x,
+            length_pp,
+            density,
+            gravity,
+        }
+    }
+
+    /// J_n of every mode of `modes` by [`three_d::JFactor`] for a ship of
+    /// length `length` and largest waterline beam `beam`.
+    pub fn lewis_factors(modes: &DryModes, length: f64, beam: f64) -> Vec<f64> {
+        let j = three_d::JFactor::new(length, beam);
+        modes
+            .modes
+            .iter()
+            .map(|m| if m.index < 2 { 1.0 } else { j.nodes(m.nodes.max(2)) })
+            .collect()
+    }
+
+    /// Midship, m from the AP (the phase origin of the waves).
+    pub fn midship(&self) -> f64 {
+        0.5 * self.length_pp
+    }
+
+    /// Water density ρ, kg/m³.
+    pub fn density(&self) -> f64 {
+        self.density
+    }
+
+    /// Gravitational acceleration g, m/s².
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// The wave seen by the ship in `condition` at wave frequency ω₀.
+    pub fn encounter(&self, condition: &Condition, omega_wave: f64) -> (Encounter, bool) {
+        let floor = min_encounter_frequency(self.gravity, self.length_pp);
+        let k = omega_wave * omega_wave / self.gravity;
+        let raw = omega_wave - k * condition.speed * condition.heading.cos();
+        let we = encounter_frequency(
+            omega_wave,
+            condition.speed,
+            condition.heading,
+            self.gravity,
+            floor,
+        );
+        (
+            Encounter {
+                omega_wave,
+                omega_encounter: we,
+                wavenumber: k,
+                heading: condition.heading,
+                speed: condition.speed,
+                x_mid: self.midship(),
+            },
+            raw.abs() < floor,
+        )
+    }
+
+    /// Sectional quantities at wave frequency ω₀ in `condition`.
+    pub fn sectional_loads(&self, condition: &Condition, omega_wave: f64) -> SectionalLoads {
+        let (e, floored) = self.encounter(condition, omega_wave);
+        let q = &self.quadrature;
+        let (added_mass, damping) = self.table.profile(&q.x, e.omega_encounter.abs());
+        let f = station_integrals(&self.shapes, e.wavenumber, e.heading);
+        SectionalLoads {
+            froude_krylov: froude_krylov_sectional(
+                q,
+                &self.station_x,
+                f,
+                e.wavenumber,
+                e.heading,
+                e.x_mid,
+                self.density,
+                self.gravity,
+            ),
+            diffraction: sectional_diffraction(q, self.sections, &e, self.density, self.gravity),
+            added_mass,
+            damping,
+            encounter: e,
+            encounter_floored: floored,
+        }
+    }
+
+    /// Generalized coefficients from the sectional quantities.
+    pub fn generalized(&self, loads: &SectionalLoads) -> FrequencyCoefficients {
+        let q = &self.quadrature;
+        let e = &loads.encounter;
+        let mut radiation = GeneralizedRadiation::from_profile(
+            q,
+            &loads.added_mass,
+            &loads.damping,
+            e.omega_encounter,
+            e.speed,
+        );
+        three_d::apply(&mut radiation.added_mass, &self.added_mass_factors);
+        let zero = vec![Complex64::new(0.0, 0.0); q.x.len()];
+        FrequencyCoefficients {
+            omega_wave: e.omega_wave,
+            omega_encounter: e.omega_encounter,
+            encounter_floored: loads.encounter_floored,
+            radiation,
+            froude_krylov: q.generalized_force(&loads.froude_krylov, &zero),
+            diffraction: q.generalized_force(
+                &loads.diffraction,
+                &speed_moment(&loads.diffraction, e),
+            ),
+        }
+    }
+
+    /// A and B at encounter frequency ω_e and speed U (3-D correction
+    /// applied), without the excitation.
+    pub fn radiation(&self, omega_encounter: f64, speed: f64) -> GeneralizedRadiation {
+        let q = &self.quadrature;
+        let (a, b) = self.table.profile(&q.x, omega_encounter.abs());
+        let mut r = GeneralizedRadiation::from_profile(q, &a, &b, omega_encounter, speed);
+        three_d::apply(&mut r.added_mass, &self.added_mass_factors);
+        r
+    }
+
+    /// Lowest and highest encounter frequency of the section solutions.
+    pub fn frequency_range(&self) -> (f64, f64) {
+        self.table.frequency_range()
+    }
+
+    /// Coefficients at wave frequency ω₀ in `condition`.
+    pub fn frequency(&self, condition: &Condition, omega_wave: f64) -> FrequencyCoefficients {
+        self.generalized(&self.sectional_loads(condition, omega_wave))
+    }
+
+    /// All coefficients of `condition` at the wave frequencies `omega_wave`.
+    pub fn condition(&self, condition: Condition, omega_wave: &[f64]) -> ConditionCoefficients {
+        ConditionCoefficients {
+            condition,
+            restoring: self.restoring.clone(),
+            frequencies: omega_wave
+                .iter()
+                .map(|&w| self.frequency(&condition, w))
+                .collect(),
+        }
+    }
+}
+
 impl ConditionCoefficients {
     /// Assembles all coefficients for `condition` at the wave frequencies
-    /// `omega_wave`, from sections solved on an encounter grid covering them.
+    /// `omega_wave`, from sections solved on an encounter grid covering
+    /// them (plain strip theory, no 3-D correction; see [`StripModel`] for
+    /// the general case).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         modes: &DryModes,
@@ -116,47 +345,7 @@ impl ConditionCoefficients {
         density: f64,
         gravity: f64,
     ) -> ConditionCoefficients {
-        let table = TabulatedSections::new(sections);
-        let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
-        let q = HullQuadrature::new(modes, xs[0], xs[xs.len() - 1], &xs);
-        let floor = min_encounter_frequency(gravity, length_pp);
-        let frequencies = omega_wave
-            .iter()
-            .map(|&w0| {
-                let k = w0 * w0 / gravity;
-                let raw = w0 - k * condition.speed * condition.heading.cos();
-                let we =
-                    encounter_frequency(w0, condition.speed, condition.heading, gravity, floor);
-                let e = Encounter {
-                    omega_wave: w0,
-                    omega_encounter: we,
-                    wavenumber: k,
-                    heading: condition.heading,
-                    speed: condition.speed,
-                    x_mid: 0.5 * length_pp,
-                };
-                FrequencyCoefficients {
-                    omega_wave: w0,
-                    omega_encounter: we,
-                    encounter_floored: raw.abs() < floor,
-                    radiation: GeneralizedRadiation::new(&q, &table, we, condition.speed),
-                    froude_krylov: froude_krylov_excitation(
-                        &q,
-                        hull,
-                        k,
-                        condition.heading,
-                        0.5 * length_pp,
-                        density,
-                        gravity,
-                    ),
-                    diffraction: diffraction_excitation(&q, sections, &e, density, gravity),
-                }
-            })
-            .collect();
-        ConditionCoefficients {
-            condition,
-            restoring: restoring(&q, &table, density, gravity),
-            frequencies,
-        }
+        StripModel::new(modes, hull, sections, &[], None, length_pp, density, gravity)
+            .condition(condition, omega_wave)
     }
 }

@@ -86,16 +86,14 @@ pub fn diffraction_excitation(
     gravity: f64,
 ) -> Vec<Complex64> {
     let f = sectional_diffraction(q, sections, e, density, gravity);
+    q.generalized_force(&f, &speed_moment(&f, e))
+}
+
+/// R = (U/(iω_e)) f^D: the ψ' weight of the diffraction load in the weak
+/// form E_k = ∫ (ψ_k f^D + ψ_k' R) dx.
+pub fn speed_moment(f: &[Complex64], e: &Encounter) -> Vec<Complex64> {
     let speed_term = Complex64::new(0.0, -e.speed / e.omega_encounter); // U/(iω_e)
-    (0..q.modes())
-        .map(|k| {
-            q.weight
-                .iter()
-                .enumerate()
-                .map(|(i, w)| w * (q.shape[i][k] + speed_term * q.slope[i][k]) * f[i])
-                .sum()
-        })
-        .collect()
+    f.iter().map(|v| speed_term * v).collect()
 }
 
 /// Sectional diffraction force by the relative-motion route with the
@@ -145,14 +143,5 @@ pub fn relative_motion_diffraction_excitation(
     e: &Encounter,
 ) -> Vec<Complex64> {
     let f = relative_motion_sectional_diffraction(q, hull, table, e);
-    let speed_term = Complex64::new(0.0, -e.speed / e.omega_encounter);
-    (0..q.modes())
-        .map(|k| {
-            q.weight
-                .iter()
-                .enumerate()
-                .map(|(i, w)| w * (q.shape[i][k] + speed_term * q.slope[i][k]) * f[i])
-                .sum()
-        })
-        .collect()
+    q.generalized_force(&f, &speed_moment(&f, e))
 }

@@ -20,6 +20,47 @@ use crate::sections::geometry::SectionShape;
 use crate::ship::Hull;
 use num_complex::Complex64;
 
+/// Sectional Froude–Krylov force ρ g F(x) e^{−ik(x − x_mid) cos β} at
+/// the quadrature points, N/m per unit wave amplitude, from F at the
+/// stations `f_stations` (interpolated along the hull with PCHIP).
+pub fn froude_krylov_sectional(
+    q: &HullQuadrature,
+    station_x: &[f64],
+    f_stations: Vec<f64>,
+    k: f64,
+    beta: f64,
+    x_mid: f64,
+    density: f64,
+    gravity: f64,
+) -> Vec<Complex64> {
+    let profile = Pchip::new(station_x.to_vec(), f_stations);
+    q.x.iter()
+        .map(|&x| {
+            let phase = Complex64::from_polar(1.0, -k * (x - x_mid) * beta.cos());
+            density * gravity * profile.at(x) * phase
+        })
+        .collect()
+}
+
+/// F(x) of every station for wavenumber `k` and heading `beta`.
+pub fn station_integrals(shapes: &[Option<SectionShape>], k: f64, beta: f64) -> Vec<f64> {
+    shapes
+        .iter()
+        .map(|s| {
+            s.as_ref()
+                .map_or(0.0, |s| froude_krylov_integral(s, k, beta.sin()))
+        })
+        .collect()
+}
+
+/// The contour of every station as a [`SectionShape`] (None when empty).
+pub fn station_shapes(hull: &Hull) -> Vec<Option<SectionShape>> {
+    hull.stations
+        .iter()
+        .map(|s| (!s.contour.is_empty()).then(|| SectionShape::new(s.contour.clone())))
+        .collect()
+}
+
 /// E_k^FK per unit wave amplitude for wavenumber `k`, heading `beta`
 /// (rad) and wave phase origin `x_mid` (m from the AP; midship), N per unit
 /// modal coordinate.
@@ -33,26 +74,7 @@ pub fn froude_krylov_excitation(
     gravity: f64,
 ) -> Vec<Complex64> {
     let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
-    let f: Vec<f64> = hull
-        .stations
-        .iter()
-        .map(|s| {
-            if s.contour.is_empty() {
-                0.0
-            } else {
-                froude_krylov_integral(&SectionShape::new(s.contour.clone()), k, beta.sin())
-            }
-        })
-        .collect();
-    let profile = Pchip::new(xs, f);
-    let n = q.modes();
-    let mut e = vec![Complex64::new(0.0, 0.0); n];
-    for (i, &x) in q.x.iter().enumerate() {
-        let phase = Complex64::from_polar(1.0, -k * (x - x_mid) * beta.cos());
-        let load = density * gravity * q.weight[i] * profile.at(x) * phase;
-        for (r, er) in e.iter_mut().enumerate() {
-            *er += load * q.shape[i][r];
-        }
-    }
-    e
+    let f = station_integrals(&station_shapes(hull), k, beta);
+    let p = froude_krylov_sectional(q, &xs, f, k, beta, x_mid, density, gravity);
+    q.generalized_force(&p, &vec![Complex64::new(0.0, 0.0); p.len()])
 }

@@ -22,6 +22,7 @@ pub mod radiation;
 pub mod restoring;
 pub mod sectional;
 pub mod tabulated;
+pub mod three_d;
 
 pub use quadrature::HullQuadrature;
 pub use sectional::SectionalCoefficients;

@@ -10,6 +10,7 @@
 
 use crate::beam::DryModes;
 use crate::quadrature::GAUSS8;
+use num_complex::Complex64;
 
 /// Quadrature points, weights and mode values along the hull.
 #[derive(Debug, Clone)]
@@ -22,6 +23,8 @@ pub struct HullQuadrature {
     pub shape: Vec<Vec<f64>>,
     /// ψ_r'(x_q): `slope[q][r]`.
     pub slope: Vec<Vec<f64>>,
+    /// Number of zero-weight probe points at the end of the lists.
+    pub probes: usize,
 }
 
 impl HullQuadrature {
@@ -45,6 +48,7 @@ impl HullQuadrature {
             weight: Vec::new(),
             shape: Vec::new(),
             slope: Vec::new(),
+            probes: 0,
         };
         for w in cuts.windows(2) {
             let h = w[1] - w[0];
@@ -62,6 +66,47 @@ impl HullQuadrature {
             }
         }
         q
+    }
+
+    /// Appends zero-weight points ("probes") at `xs` inside the hull:
+    /// they contribute nothing to any integral, but every sectional
+    /// quantity evaluated on the quadrature is then also known there (the
+    /// response stage needs loads at its cuts).
+    pub fn add_probes(&mut self, modes: &DryModes, xs: &[f64]) {
+        let (lo, hi) = match (self.x.first(), self.x.last()) {
+            (Some(&a), Some(&b)) => (a, b),
+            _ => return,
+        };
+        for &x in xs {
+            let x = x.clamp(lo, hi);
+            self.x.push(x);
+            self.weight.push(0.0);
+            let n = self.modes();
+            self.shape.push((0..n).map(|r| modes.deflection_at(r, x)).collect());
+            self.slope.push((0..n).map(|r| modes.slope_at(r, x)).collect());
+            self.probes += 1;
+        }
+    }
+
+    /// Index of the first probe point (they follow the quadrature points).
+    pub fn first_probe(&self) -> usize {
+        self.x.len() - self.probes
+    }
+
+    /// Generalized force of a distributed load written in the weak form of
+    /// strip theory, F_k = ∫ (ψ_k P + ψ_k' R) dx, from P and R at the
+    /// quadrature points (N/m and N). The physical load it stands for is the
+    /// distributed force P − R' plus the end forces −R(x_A) and +R(x_F)
+    /// (integration by parts); [`crate::response::loads`] sums it that way.
+    pub fn generalized_force(&self, p: &[Complex64], r: &[Complex64]) -> Vec<Complex64> {
+        let mut f = vec![Complex64::new(0.0, 0.0); self.modes()];
+        for i in 0..self.x.len() {
+            let (w, psi, dpsi) = (self.weight[i], &self.shape[i], &self.slope[i]);
+            for (k, fk) in f.iter_mut().enumerate() {
+                *fk += w * (psi[k] * p[i] + dpsi[k] * r[i]);
+            }
+        }
+        f
     }
 
     /// Number of modes.

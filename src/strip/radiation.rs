@@ -35,11 +35,23 @@ impl GeneralizedRadiation {
         omega: f64,
         speed: f64,
     ) -> GeneralizedRadiation {
+        let (added, damping) = sections.profile(&q.x, omega.abs());
+        GeneralizedRadiation::from_profile(q, &added, &damping, omega, speed)
+    }
+
+    /// The same from a(x_q) and b(x_q) already evaluated at the quadrature
+    /// points (at |ω|).
+    pub fn from_profile(
+        q: &HullQuadrature,
+        added: &[f64],
+        damping: &[f64],
+        omega: f64,
+        speed: f64,
+    ) -> GeneralizedRadiation {
         let n = q.modes();
         let (u, u2w2) = (speed, speed * speed / (omega * omega));
         let mut a = DMatrix::zeros(n, n);
         let mut b = DMatrix::zeros(n, n);
-        let (added, damping) = sections.profile(&q.x, omega.abs());
         for i in 0..q.x.len() {
             let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
             let (am, dm) = (added[i], damping[i]);

@@ -1,0 +1,81 @@
+//! Wave frequencies that resolve lightly damped resonance peaks
+//! (issue: the peak height must not change by more than 1 % on further
+//! refinement).
+//!
+//! A flexible mode with total damping ratio ζ has a peak of half-power
+//! width 2ζω_r in encounter frequency. Around every wet resonance ω_r the
+//! grid gets the encounter frequencies ω_r (1 + δ) with
+//! δ ∈ ±ζ·{0, 0.05, 0.1, …} (a geometric cluster, finest at the peak),
+//! mapped back to wave frequencies by inverting ω_e(ω₀) (all roots, so a
+//! following-sea resonance reached from two wave frequencies is resolved
+//! at both). [`peak_refinement`] then bisects the intervals next to the
+//! largest computed response until their width is below 0.05 ζ ω_r: the
+//! sampled maximum is then within 0.1 % of the true peak of a
+//! single-degree-of-freedom resonance (1 − δ²/(2ζ²) at the worst offset).
+
+/// Every wave frequency ω₀ > 0 with |ω₀ − (ω₀²/g) U cos β| = ω_e (ω_e > 0),
+/// sorted.
+pub fn wave_frequencies_for_encounter(omega_encounter: f64, speed: f64, heading: f64, gravity: f64) -> Vec<f64> {
+    let c = speed * heading.cos() / gravity;
+    let mut roots = Vec::new();
+    if c.abs() < 1e-14 {
+        roots.push(omega_encounter);
+    } else {
+        // c ω₀² − ω₀ ± ω_e = 0.
+        for target in [omega_encounter, -omega_encounter] {
+            let disc = 1.0 - 4.0 * c * target;
+            if disc < 0.0 {
+                continue;
+            }
+            let s = disc.sqrt();
+            for root in [(1.0 - s) / (2.0 * c), (1.0 + s) / (2.0 * c)] {
+                if root.is_finite() && root > 0.0 {
+                    roots.push(root);
+                }
+            }
+        }
+    }
+    roots.sort_by(f64::total_cmp);
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * a.abs().max(1.0));
+    roots
+}
+
+/// Relative offsets δ/ζ of the cluster around a resonance.
+pub const CLUSTER: [f64; 16] = [
+    0.0, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0, 4.5, 7.0, 12.0,
+];
+
+/// Encounter frequencies of the cluster around ω_r for damping ratio ζ.
+pub fn resonance_cluster(omega: f64, zeta: f64) -> Vec<f64> {
+    let zeta = zeta.clamp(1e-5, 0.2);
+    let mut out: Vec<f64> = CLUSTER
+        .iter()
+        .flat_map(|d| [omega * (1.0 + d * zeta), omega * (1.0 - d * zeta)])
+        .filter(|w| *w > 0.0)
+        .collect();
+    out.sort_by(f64::total_cmp);
+    out.dedup();
+    out
+}
+
+/// New wave frequencies that bisect the two intervals next to the
+/// sampled maximum at index `peak` of the sorted `omega_wave`, if they are
+/// wider than `width` (in encounter frequency, via `encounter`).
+pub fn peak_refinement(
+    omega_wave: &[f64],
+    peak: usize,
+    width: f64,
+    encounter: impl Fn(f64) -> f64,
+) -> Vec<f64> {
+    let mut out = Vec::new();
+    for (a, b) in [(peak.wrapping_sub(1), peak), (peak, peak + 1)] {
+        if a >= omega_wave.len() || b >= omega_wave.len() {
+            continue;
+        }
+        let (wa, wb) = (omega_wave[a], omega_wave[b]);
+        if (encounter(wb) - encounter(wa)).abs() > width {
+            out.push(0.5 * (wa + wb));
+        }
+    }
+    out
+}

@@ -1,0 +1,105 @@
+//! Fatigue damage from a stress spectrum (THEORY.md §9): Palmgren–Miner
+//! with an S–N curve N(S) = a S^{−m} (stress range S in MPa), optionally
+//! bilinear with slope m₂ below the knee stress S_q = (a/N_q)^{1/m}.
+//!
+//! Damage rate D/T = ν ∫ p(S)/N(S) dS, with
+//!
+//! - **narrow band** (Rayleigh): ν = ν₀ = (1/2π)√(m₂/m₀) and, with
+//!   Z = S/(2√m₀), p(Z) = Z e^{−Z²/2};
+//! - **Dirlik** (1985, wide band): ν = ν_p = (1/2π)√(m₄/m₂) and
+//!   p(Z) = (D₁/Q) e^{−Z/Q} + (D₂ Z/R²) e^{−Z²/(2R²)} + D₃ Z e^{−Z²/2} with
+//!   x_m = (m₁/m₀)√(m₂/m₄), γ = m₂/√(m₀m₄), D₁ = 2(x_m − γ²)/(1 + γ²),
+//!   R = (γ − x_m − D₁²)/(1 − γ − D₁ + D₁²), D₂ = (1 − γ − D₁ + D₁²)/(1 − R),
+//!   D₃ = 1 − D₁ − D₂, Q = 1.25 (γ − D₃ − D₂R)/D₁.
+//!
+//! The integral is evaluated numerically (Gauss–Legendre on 600 intervals
+//! up to Z = max(14, 40Q, 14R)), so that the knee is handled exactly; a
+//! test checks it against the closed forms of the single-slope curve.
+
+use crate::quadrature::GAUSS8;
+use crate::ship::SnCurve;
+
+/// Cycles to failure at stress range `s` (MPa).
+pub fn cycles_to_failure(curve: &SnCurve, s: f64) -> f64 {
+    let a = 10f64.powf(curve.log_a);
+    if s <= 0.0 {
+        return f64::INFINITY;
+    }
+    match curve.knee_cycles {
+        Some(nq) => {
+            let sq = (a / nq).powf(1.0 / curve.m);
+            if s >= sq {
+                a * s.powf(-curve.m)
+            } else {
+                nq * (s / sq).powf(-curve.m_after_knee)
+            }
+        }
+        None => a * s.powf(-curve.m),
+    }
+}
+
+/// Dirlik's parameters (D₁, D₂, D₃, Q, R) from m₀, m₁, m₂, m₄.
+pub fn dirlik_parameters(m: [f64; 4]) -> [f64; 5] {
+    let [m0, m1, m2, m4] = m;
+    let xm = m1 / m0 * (m2 / m4).sqrt();
+    let g = m2 / (m0 * m4).sqrt();
+    let d1 = 2.0 * (xm - g * g) / (1.0 + g * g);
+    let r = (g - xm - d1 * d1) / (1.0 - g - d1 + d1 * d1);
+    let d2 = (1.0 - g - d1 + d1 * d1) / (1.0 - r);
+    let d3 = 1.0 - d1 - d2;
+    let q = 1.25 * (g - d3 - d2 * r) / d1;
+    [d1, d2, d3, q, r]
+}
+
+/// ∫₀^{z_max} p(Z)/N(2√m₀ Z) dZ.
+fn integrate(p: impl Fn(f64) -> f64, curve: &SnCurve, m0: f64, z_max: f64) -> f64 {
+    let n = 600;
+    let h = z_max / n as f64;
+    let scale = 2.0 * m0.sqrt();
+    let mut sum = 0.0;
+    for i in 0..n {
+        for (t, w) in GAUSS8 {
+            let z = (i as f64 + t) * h;
+            sum += w * h * p(z) / cycles_to_failure(curve, scale * z);
+        }
+    }
+    sum
+}
+
+/// Narrow-band (Rayleigh) damage per second of a stress process with
+/// moments m₀, m₂ (MPa², rad/s).
+pub fn narrow_band_damage_rate(curve: &SnCurve, m0: f64, m2: f64) -> f64 {
+    if m0 <= 0.0 || m2 <= 0.0 {
+        return 0.0;
+    }
+    let nu0 = (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI);
+    nu0 * integrate(|z| z * (-0.5 * z * z).exp(), curve, m0, 14.0)
+}
+
+/// Dirlik damage per second from m₀, m₁, m₂, m₄ (MPa², rad/s). Falls back
+/// to the narrow-band result when the process is narrow to rounding
+/// (γ > 1 − 1e-9), where Dirlik's coefficients are 0/0.
+pub fn dirlik_damage_rate(curve: &SnCurve, m: [f64; 4]) -> f64 {
+    let [m0, _, m2, m4] = m;
+    if m0 <= 0.0 || m2 <= 0.0 || m4 <= 0.0 {
+        return 0.0;
+    }
+    let g = m2 / (m0 * m4).sqrt();
+    if g > 1.0 - 1e-9 {
+        return narrow_band_damage_rate(curve, m0, m2);
+    }
+    let [d1, d2, d3, q, r] = dirlik_parameters(m);
+    let nu_p = (m4 / m2).sqrt() / (2.0 * std::f64::consts::PI);
+    let p = |z: f64| {
+        let mut v = d3 * z * (-0.5 * z * z).exp();
+        if d1 > 0.0 && q > 0.0 {
+            v += d1 / q * (-z / q).exp();
+        }
+        if r.abs() > 0.0 {
+            v += d2 * z / (r * r) * (-z * z / (2.0 * r * r)).exp();
+        }
+        v
+    };
+    let z_max = 14.0_f64.max(40.0 * q.abs()).max(14.0 * r.abs());
+    nu_p * integrate(p, curve, m0, z_max)
+}

@@ -1,0 +1,17 @@
+//! Stage 5 — irregular seas (THEORY.md §9): wave spectra, response
+//! spectra over wave frequency, spectral statistics, expected extremes and
+//! fatigue damage (narrow-band Rayleigh and Dirlik's wide-band method).
+//!
+//! Pipeline position: takes sea states of the ship model
+//! ([`crate::ship::SeaState`]) and transfer functions of the response stage
+//! ([`crate::response`]); the report stage prints the results.
+//!
+//! - [`spectrum`]: S_ζ(ω₀) (Pierson–Moskowitz, ITTC, JONSWAP) and cos^{2s}
+//!   spreading;
+//! - [`statistics`]: moments, RMS, significant values, T_z, bandwidth,
+//!   expected maximum;
+//! - [`fatigue`]: S–N curves and damage rates.
+
+pub mod fatigue;
+pub mod spectrum;
+pub mod statistics;
