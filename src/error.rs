@@ -129,6 +129,9 @@ pub enum Error {
     /// Section stage failure.
     #[error(transparent)]
     Section(#[from] SectionError),
+    /// A plot could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] crate::report::plots::PlotError),
     /// An output file could not be written.
     #[error("cannot write {file}: {source}")]
     Write {

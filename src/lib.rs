@@ -17,6 +17,7 @@
 //! Conventions (THEORY.md §1) are in [`conventions`] and printed in every
 //! output file.
 
+pub mod assessment;
 pub mod beam;
 pub mod conventions;
 pub mod error;

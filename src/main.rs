@@ -72,6 +72,16 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The full assessment: dry and wet modes, coupled responses of every
+    /// condition, sea-state statistics, fatigue; writes summary.md,
+    /// results.json, CSV tables and SVG plots.
+    Run {
+        /// Ship file (TOML) with a [hull] table.
+        file: PathBuf,
+        /// Output directory (default reports/<ship-file-stem>/).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -90,6 +100,47 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<String, springing::Error> {
     match command {
+        Command::Run { file, out } => {
+            let ship = Ship::from_file(&file)?;
+            let dir = out.unwrap_or_else(|| {
+                PathBuf::from("reports").join(file.file_stem().unwrap_or_default())
+            });
+            let progress = |stage: springing::assessment::Stage, done: usize, total: usize| {
+                let name = match stage {
+                    springing::assessment::Stage::Sections => "sections",
+                    springing::assessment::Stage::Responses => "responses",
+                };
+                if done % 25 == 0 || done == total {
+                    eprint!("\r{name}: {done}/{total}   ");
+                    if done == total {
+                        eprintln!();
+                    }
+                }
+            };
+            let started = std::time::Instant::now();
+            let a = springing::assessment::Assessment::new(&ship, &progress)?;
+            for w in &a.warnings {
+                eprintln!("warning: {w}");
+            }
+            let files = report::run::outputs(&a)?;
+            report::run::write_outputs(&dir, &files).map_err(|source| springing::Error::Write {
+                file: dir.clone(),
+                source,
+            })?;
+            let spring = a
+                .wet
+                .iter()
+                .find(|w| w.index == 2)
+                .map_or(String::new(), |w| {
+                    format!(", 2-node wet frequency {:.4} Hz", w.frequency_hz)
+                });
+            Ok(format!(
+                "wrote {} files to {} in {:.2} s{spring}\n",
+                files.len(),
+                dir.display(),
+                started.elapsed().as_secs_f64()
+            ))
+        }
         Command::Check { file } => {
             let ship = Ship::from_file(&file)?;
             Ok(report::check::summary(&ship))

@@ -62,6 +62,17 @@ pub struct DryMode {
     pub shear_force: Vec<f64>,
 }
 
+impl DryMode {
+    /// "heave", "pitch", or "n-node" (n = index: mode 2 is the 2-node mode).
+    pub fn name(&self) -> String {
+        match self.kind {
+            ModeKind::Heave => "heave".into(),
+            ModeKind::Pitch => "pitch".into(),
+            ModeKind::Flexible => format!("{}-node", self.index),
+        }
+    }
+}
+
 /// The dry modes of one hull girder.
 #[derive(Debug, Clone)]
 pub struct DryModes {

@@ -5,6 +5,8 @@
 pub mod check;
 pub mod coefficients;
 pub mod modes;
+pub mod plots;
+pub mod run;
 pub mod sections;
 
 use crate::conventions::{CONVENTIONS, ENGINE_VERSION};

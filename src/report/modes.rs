@@ -1,18 +1,14 @@
 //! `springing modes`: dry modes as a table or as JSON.
 
 use super::Provenance;
-use crate::beam::{DryModes, ModeKind};
+use crate::beam::DryModes;
 use crate::ship::Ship;
 use serde_json::{json, Value};
 use std::fmt::Write;
 
 /// Name of mode r as used in every output: "heave", "pitch", "2-node", …
 pub fn mode_name(modes: &DryModes, r: usize) -> String {
-    match modes.modes[r].kind {
-        ModeKind::Heave => "heave".into(),
-        ModeKind::Pitch => "pitch".into(),
-        ModeKind::Flexible => format!("{}-node", r),
-    }
+    modes.modes[r].name()
 }
 
 /// The JSON document of `springing modes --json`.

@@ -16,15 +16,22 @@
 /// Euler–Mascheroni constant.
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
-/// A response (pseudo-)spectrum on wave frequencies.
+/// One wave direction of a response (pseudo-)spectrum.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ResponseSpectrum {
+pub struct DirectionalSpectrum {
     /// ω₀, rad/s, increasing.
     pub omega_wave: Vec<f64>,
-    /// |ω_e| at each ω₀ for each direction: `encounter[j][i]`.
-    pub encounter: Vec<Vec<f64>>,
-    /// w_j |H_j|² S_ζ at each ω₀ for each direction: `density[j][i]`.
-    pub density: Vec<Vec<f64>>,
+    /// |ω_e| at each ω₀.
+    pub encounter: Vec<f64>,
+    /// w_j |H_j|² S_ζ at each ω₀.
+    pub density: Vec<f64>,
+}
+
+/// A response (pseudo-)spectrum: one component per wave direction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseSpectrum {
+    /// The directions.
+    pub directions: Vec<DirectionalSpectrum>,
 }
 
 /// Spectral statistics of one response.
@@ -61,63 +68,57 @@ pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
 }
 
 impl ResponseSpectrum {
-    /// m_n = Σ_j ∫ |ω_e|^n S_R,j dω₀, restricted to |ω_e| in `band` if given.
-    pub fn moment(&self, n: i32, band: Option<(f64, f64)>) -> f64 {
-        self.encounter
+    /// m_n = Σ_j ∫ |ω_e|^n S_R,j dω₀.
+    pub fn moment(&self, n: i32) -> f64 {
+        self.directions
             .iter()
-            .zip(&self.density)
-            .map(|(we, s)| {
-                let y: Vec<f64> = we
+            .map(|d| {
+                let y: Vec<f64> = d
+                    .encounter
                     .iter()
-                    .zip(s)
-                    .map(|(w, s)| {
-                        let inside = band.is_none_or(|(a, b)| *w >= a && *w <= b);
-                        if inside {
-                            w.powi(n) * s
-                        } else {
-                            0.0
-                        }
-                    })
+                    .zip(&d.density)
+                    .map(|(w, s)| w.powi(n) * s)
                     .collect();
-                trapezoid(&self.omega_wave, &y)
+                trapezoid(&d.omega_wave, &y)
             })
             .sum()
     }
 
-    /// The same spectrum scaled by a constant factor c² (a response c·H).
-    pub fn scaled(&self, c: f64) -> ResponseSpectrum {
-        ResponseSpectrum {
-            omega_wave: self.omega_wave.clone(),
-            encounter: self.encounter.clone(),
-            density: self
-                .density
-                .iter()
-                .map(|d| d.iter().map(|v| v * c * c).collect())
-                .collect(),
-        }
+    /// m₀, m₁, m₂, m₄.
+    pub fn moments(&self) -> [f64; 4] {
+        [self.moment(0), self.moment(1), self.moment(2), self.moment(4)]
     }
 
-    /// The spectrum with the encounter band `band` removed (or kept only).
+    /// The spectrum of the response c·H (density × c²).
+    pub fn scaled(&self, c: f64) -> ResponseSpectrum {
+        self.map(|_, v| v * c * c)
+    }
+
+    /// The part with |ω_e| inside `band` (`keep_inside`) or outside it.
     pub fn filtered(&self, band: (f64, f64), keep_inside: bool) -> ResponseSpectrum {
+        self.map(|w, v| {
+            if (w >= band.0 && w <= band.1) == keep_inside {
+                v
+            } else {
+                0.0
+            }
+        })
+    }
+
+    fn map(&self, f: impl Fn(f64, f64) -> f64) -> ResponseSpectrum {
         ResponseSpectrum {
-            omega_wave: self.omega_wave.clone(),
-            encounter: self.encounter.clone(),
-            density: self
-                .encounter
+            directions: self
+                .directions
                 .iter()
-                .zip(&self.density)
-                .map(|(we, d)| {
-                    we.iter()
-                        .zip(d)
-                        .map(|(w, v)| {
-                            let inside = *w >= band.0 && *w <= band.1;
-                            if inside == keep_inside {
-                                *v
-                            } else {
-                                0.0
-                            }
-                        })
-                        .collect()
+                .map(|d| DirectionalSpectrum {
+                    omega_wave: d.omega_wave.clone(),
+                    encounter: d.encounter.clone(),
+                    density: d
+                        .encounter
+                        .iter()
+                        .zip(&d.density)
+                        .map(|(w, v)| f(*w, *v))
+                        .collect(),
                 })
                 .collect(),
         }
@@ -125,15 +126,7 @@ impl ResponseSpectrum {
 
     /// Statistics for a duration `duration` (s).
     pub fn statistics(&self, duration: f64) -> Statistics {
-        Statistics::from_moments(
-            [
-                self.moment(0, None),
-                self.moment(1, None),
-                self.moment(2, None),
-                self.moment(4, None),
-            ],
-            duration,
-        )
+        Statistics::from_moments(self.moments(), duration)
     }
 }
 

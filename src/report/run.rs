@@ -1,0 +1,646 @@
+//! `springing run`: the assessment report — `summary.md`, `results.json`,
+//! CSV tables and SVG plots — rendered in memory from an
+//! [`Assessment`], then written atomically by [`write_outputs`].
+
+use super::plots::{svg, Panel, PlotError, Series};
+use super::Provenance;
+use crate::assessment::{Assessment, SPRINGING_BAND_START};
+use crate::response::ConditionResponse;
+use crate::seas::spectrum::WaveSpectrum;
+use num_complex::Complex64;
+use serde_json::{json, Value};
+use std::f64::consts::PI;
+use std::fmt::Write;
+use std::path::Path;
+
+/// One output file: name inside the output directory and its contents.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputFile {
+    /// File name.
+    pub name: String,
+    /// Contents.
+    pub contents: String,
+}
+
+fn complex(v: &[Complex64]) -> Value {
+    json!(v.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>())
+}
+
+fn condition_label(r: &ConditionResponse) -> String {
+    format!(
+        "{} kn, {}°",
+        r.condition.speed_knots, r.condition.heading_deg
+    )
+}
+
+fn wavelength_ratio(omega: f64, gravity: f64, length: f64) -> f64 {
+    2.0 * PI * gravity / (omega * omega) / length
+}
+
+/// The midship bending moment RAO by force summation (the default route).
+fn midship_moment(a: &Assessment, r: &ConditionResponse) -> Vec<Complex64> {
+    r.bending_moment(a.midship_cut, true)
+}
+
+/// The 2-node coordinate's largest RAO amplitude (|ξ₂|, ω_e, ω₀), over
+/// all frequencies or, with `near` = Some(ω_wet), within ±20 % of the wet
+/// 2-node frequency in |ω_e| (the springing resonance).
+pub fn two_node_peak(r: &ConditionResponse, near: Option<f64>) -> Option<(f64, f64, f64)> {
+    let f = r
+        .frequencies
+        .iter()
+        .filter(|f| f.coordinates.len() > 2)
+        .filter(|f| near.is_none_or(|w| (f.omega_encounter.abs() - w).abs() <= 0.2 * w))
+        .max_by(|x, y| x.coordinates[2].norm().total_cmp(&y.coordinates[2].norm()))?;
+    Some((f.coordinates[2].norm(), f.omega_encounter, f.omega_wave))
+}
+
+/// `v` with every number rounded to 7 significant digits (the engine's
+/// accuracy is far below that; it keeps `results.json` small).
+pub fn rounded(v: Value) -> Value {
+    match v {
+        Value::Number(n) => match n.as_f64() {
+            Some(f) if n.is_f64() && f.is_finite() && f != 0.0 => {
+                let r: f64 = format!("{f:.6e}").parse().unwrap_or(f);
+                serde_json::Number::from_f64(r).map_or(Value::Number(n), Value::Number)
+            }
+            _ => Value::Number(n),
+        },
+        Value::Array(a) => Value::Array(a.into_iter().map(rounded).collect()),
+        Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, rounded(v))).collect()),
+        other => other,
+    }
+}
+
+/// `results.json`.
+pub fn results_json(a: &Assessment) -> Value {
+    let modes = &a.modes;
+    let dry: Vec<Value> = modes
+        .modes
+        .iter()
+        .map(|m| {
+            json!({"name": m.name(), "omega": m.omega, "frequency_hz": m.frequency_hz,
+                   "generalized_mass": m.generalized_mass,
+                   "added_mass_factor": a.added_mass_factors[m.index]})
+        })
+        .collect();
+    let wet: Vec<Value> = a
+        .wet
+        .iter()
+        .map(|w| {
+            json!({"name": modes.modes[w.index].name(), "omega": w.omega,
+                   "frequency_hz": w.frequency_hz, "dry_share": w.dry_share,
+                   "converged": w.converged, "coordinates": w.coordinates})
+        })
+        .collect();
+    let conditions: Vec<Value> = a
+        .conditions
+        .iter()
+        .map(|c| {
+            let r = &c.response;
+            let bow = modes.x()[modes.x().len() - 1];
+            let stern = modes.x()[0];
+            let mid = 0.5 * a.ship.length_pp;
+            let sea: Vec<Value> = c
+                .sea_states
+                .iter()
+                .map(|s| {
+                    let fatigue = |f: fn(&crate::assessment::LocationFatigue) -> f64| {
+                        s.fatigue.first().map(f)
+                    };
+                    json!({
+                        "name": s.name,
+                        "bending_moment_midship_rms": s.bending_moment_midship.rms,
+                        "bending_moment_midship_significant": s.bending_moment_midship.significant_amplitude,
+                        "bending_moment_midship_expected_max": s.bending_moment_midship.expected_maximum,
+                        "bending_moment_midship_statistics": s.bending_moment_midship,
+                        "springing_variance_fraction": s.springing_variance_fraction,
+                        "bending_moment_rms_along_hull": s.bending_moment_rms_along_hull,
+                        "heave": s.heave,
+                        "bow_acceleration": s.bow_acceleration,
+                        "wave_variance_coverage": s.wave_coverage,
+                        "fatigue_damage_per_hour": {
+                            "narrow_band": fatigue(|f| f.narrow_band),
+                            "dirlik": fatigue(|f| f.dirlik),
+                            "springing_share": fatigue(|f| f.springing_share),
+                        },
+                        "fatigue_locations": s.fatigue,
+                    })
+                })
+                .collect();
+            let we = r.omega_encounter();
+            let accel = |x: f64| -> Vec<Complex64> {
+                r.displacement_at(modes, x, false)
+                    .iter()
+                    .zip(&we)
+                    .map(|(w, e)| -e * e * w)
+                    .collect()
+            };
+            json!({
+                "speed_knots": r.condition.speed_knots,
+                "heading_deg": r.condition.heading_deg,
+                "omega_wave": r.omega_wave(),
+                "omega_encounter": we,
+                "wavelength_over_length": r.omega_wave().iter().map(|w| wavelength_ratio(*w, a.ship.gravity, a.ship.length_pp)).collect::<Vec<_>>(),
+                "encounter_floored": r.frequencies.iter().map(|f| f.encounter_floored).collect::<Vec<_>>(),
+                "refined_frequencies": r.refined,
+                "rao": {
+                    "heave": complex(&r.coordinate(0)),
+                    "pitch": complex(&r.pitch_angle(modes)),
+                    "two_node": complex(&r.coordinate(2.min(modes.modes.len() - 1))),
+                    "coordinates": (0..modes.modes.len()).map(|k| complex(&r.coordinate(k))).collect::<Vec<_>>(),
+                    "bending_moment_midship": complex(&midship_moment(a, r)),
+                    "bending_moment_midship_mode_displacement": complex(&r.bending_moment(a.midship_cut, false)),
+                    "shear_force_midship": complex(&r.shear_force(a.midship_cut, true)),
+                    "displacement": {"bow": complex(&r.displacement_at(modes, bow, false)),
+                                     "midship": complex(&r.displacement_at(modes, mid, false)),
+                                     "stern": complex(&r.displacement_at(modes, stern, false))},
+                    "deflection": {"bow": complex(&r.displacement_at(modes, bow, true)),
+                                   "midship": complex(&r.displacement_at(modes, mid, true)),
+                                   "stern": complex(&r.displacement_at(modes, stern, true))},
+                    "acceleration": {"bow": complex(&accel(bow)), "midship": complex(&accel(mid)),
+                                     "stern": complex(&accel(stern))},
+                },
+                "sea_states": sea,
+            })
+        })
+        .collect();
+    Provenance::document(
+        &a.ship,
+        json!({
+            "units": {
+                "omega": "rad/s", "heave": "m/m", "pitch": "rad/m (bow down +)",
+                "coordinates": "per m wave amplitude (mode normalisation psi = +1 at the bow)",
+                "bending_moment": "N m per m wave amplitude, hogging +",
+                "shear_force": "N per m wave amplitude (forward part pushes aft part up: +)",
+                "displacement": "m/m", "acceleration": "m/s2 per m",
+                "statistics": "SI of the quantity; m0 in (unit)^2, periods in s",
+                "fatigue_damage_per_hour": "Miner damage per hour"
+            },
+            "bending_moment_route": "force summation (mode displacement reported as *_mode_displacement)",
+            "cuts_x": a.cuts,
+            "midship_cut": a.midship_cut,
+            "springing_band": format!("|omega_e| >= {SPRINGING_BAND_START} x the 2-node wet frequency"),
+            "section_frequency_limit": a.section_frequency_limit.0,
+            "dry_modes": dry,
+            "wet_modes": wet,
+            "timings_s": a.timings,
+            "warnings": a.warnings,
+            "conditions": conditions,
+        }),
+    )
+}
+
+fn amp(v: &[Complex64]) -> Vec<f64> {
+    v.iter().map(|c| c.norm()).collect()
+}
+
+/// The RAO table of one condition as CSV.
+pub fn rao_csv(a: &Assessment, i: usize) -> String {
+    let r = &a.conditions[i].response;
+    let modes = &a.modes;
+    let mut s = Provenance::of(&a.ship).header();
+    let _ = writeln!(
+        s,
+        "# condition {i}: {}; per unit wave amplitude; phases in degrees (exp(+i omega_e t)); bending moment hogging + (force summation / mode displacement)",
+        condition_label(r)
+    );
+    s.push_str("omega_wave_rad_s,omega_encounter_rad_s,wavelength_over_length,heave_m_per_m,heave_phase_deg,pitch_rad_per_m,pitch_phase_deg,two_node_per_m,two_node_phase_deg,bm_midship_Nm_per_m,bm_midship_phase_deg,bm_midship_mode_displacement_Nm_per_m,shear_midship_N_per_m\n");
+    let heave = r.coordinate(0);
+    let pitch = r.pitch_angle(modes);
+    let two = r.coordinate(2.min(modes.modes.len() - 1));
+    let bm = midship_moment(a, r);
+    let bm_md = r.bending_moment(a.midship_cut, false);
+    let q = r.shear_force(a.midship_cut, true);
+    for (k, f) in r.frequencies.iter().enumerate() {
+        let deg = |c: Complex64| c.arg().to_degrees();
+        let _ = writeln!(
+            s,
+            "{:.6},{:.6},{:.6},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.6e}",
+            f.omega_wave,
+            f.omega_encounter,
+            wavelength_ratio(f.omega_wave, a.ship.gravity, a.ship.length_pp),
+            heave[k].norm(),
+            deg(heave[k]),
+            pitch[k].norm(),
+            deg(pitch[k]),
+            two[k].norm(),
+            deg(two[k]),
+            bm[k].norm(),
+            deg(bm[k]),
+            bm_md[k].norm(),
+            q[k].norm()
+        );
+    }
+    s
+}
+
+fn modes_plot(a: &Assessment) -> Result<String, PlotError> {
+    let x = a.modes.x();
+    let dry = a
+        .modes
+        .modes
+        .iter()
+        .filter(|m| m.index >= 2)
+        .map(|m| Series::new(m.name(), x.iter().copied().zip(m.deflection.iter().copied()).collect()))
+        .collect();
+    let wet = a
+        .wet
+        .iter()
+        .filter(|w| w.index >= 2)
+        .map(|w| {
+            Series::new(
+                format!("{} wet {:.3} Hz", a.modes.modes[w.index].name(), w.frequency_hz),
+                x.iter().copied().zip(w.deflection.iter().copied()).collect(),
+            )
+        })
+        .collect();
+    svg(
+        &[
+            Panel {
+                title: "Dry flexible mode shapes".into(),
+                x_label: "x from AP (m)".into(),
+                y_label: "deflection psi (1 at bow)".into(),
+                series: dry,
+            },
+            Panel {
+                title: "Wet mode shapes (zero speed)".into(),
+                x_label: "x from AP (m)".into(),
+                y_label: "deflection (1 at bow)".into(),
+                series: wet,
+            },
+        ],
+        1,
+        2,
+    )
+}
+
+fn sections_plot(a: &Assessment) -> Result<String, PlotError> {
+    let s = &a.sections;
+    let n = s.stations.len();
+    let picks: Vec<usize> = {
+        let mut v = vec![n / 4, n / 2, (3 * n) / 4];
+        v.dedup();
+        v
+    };
+    let line = |get: &dyn Fn(usize, usize) -> f64| -> Vec<Series> {
+        picks
+            .iter()
+            .map(|&i| {
+                Series::new(
+                    format!("x = {:.1} m", s.stations[i].x),
+                    s.omega.iter().enumerate().map(|(k, w)| (*w, get(i, k))).collect(),
+                )
+            })
+            .collect()
+    };
+    svg(
+        &[
+            Panel {
+                title: "Sectional heave added mass".into(),
+                x_label: "encounter frequency omega_e (rad/s)".into(),
+                y_label: "a (kg/m)".into(),
+                series: line(&|i, k| s.stations[i].added_mass[k]),
+            },
+            Panel {
+                title: "Sectional heave damping".into(),
+                x_label: "encounter frequency omega_e (rad/s)".into(),
+                y_label: "b (kg/(m s))".into(),
+                series: line(&|i, k| s.stations[i].damping[k]),
+            },
+        ],
+        1,
+        2,
+    )
+}
+
+fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
+    let r = &a.conditions[i].response;
+    let we = r.omega_encounter();
+    let pts = |v: Vec<f64>| -> Vec<(f64, f64)> { we.iter().copied().zip(v).collect() };
+    let label = condition_label(r);
+    let panel = |title: &str, y: &str, series: Vec<Series>| Panel {
+        title: format!("{title}, {label}"),
+        x_label: "encounter frequency omega_e (rad/s)".into(),
+        y_label: y.into(),
+        series,
+    };
+    let two = 2.min(a.modes.modes.len() - 1);
+    let mut bm_md = Series::new("mode displacement", pts(amp(&r.bending_moment(a.midship_cut, false))));
+    bm_md.dashed = true;
+    svg(
+        &[
+            panel("Heave RAO", "|heave| (m/m)", vec![Series::new("", pts(amp(&r.coordinate(0))))]),
+            panel(
+                "Pitch RAO",
+                "|pitch| (rad/m)",
+                vec![Series::new("", pts(amp(&r.pitch_angle(&a.modes))))],
+            ),
+            panel(
+                "2-node coordinate RAO",
+                "|xi_2| (m/m, psi = 1 at bow)",
+                vec![Series::new("", pts(amp(&r.coordinate(two))))],
+            ),
+            panel(
+                "Midship bending moment RAO",
+                "|M| (N m/m)",
+                vec![
+                    Series::new("force summation", pts(amp(&midship_moment(a, r)))),
+                    bm_md,
+                ],
+            ),
+        ],
+        2,
+        2,
+    )
+}
+
+fn hull_moment_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
+    let c = &a.conditions[i];
+    let series = c
+        .sea_states
+        .iter()
+        .map(|s| {
+            Series::new(
+                s.name.clone(),
+                a.cuts
+                    .iter()
+                    .copied()
+                    .zip(s.bending_moment_rms_along_hull.iter().map(|m| m / 1e6))
+                    .collect(),
+            )
+        })
+        .collect();
+    svg(
+        &[Panel {
+            title: format!("RMS vertical bending moment along the hull, {}", condition_label(&c.response)),
+            x_label: "x from AP (m)".into(),
+            y_label: "RMS bending moment (MN m)".into(),
+            series,
+        }],
+        1,
+        1,
+    )
+}
+
+fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
+    let c = &a.conditions[i];
+    let r = &c.response;
+    let w = r.omega_wave();
+    let bm = midship_moment(a, r);
+    let mut waves = Vec::new();
+    let mut responses = Vec::new();
+    for sea in &a.ship.sea_states {
+        let s = WaveSpectrum::new(sea);
+        waves.push(Series::new(sea.name.clone(), w.iter().map(|x| (*x, s.density(*x))).collect()));
+        responses.push(Series::new(
+            sea.name.clone(),
+            w.iter()
+                .zip(&bm)
+                .map(|(x, h)| (*x, h.norm_sqr() * s.density(*x) / 1e12))
+                .collect(),
+        ));
+    }
+    svg(
+        &[
+            Panel {
+                title: "Wave spectra".into(),
+                x_label: "wave frequency omega_0 (rad/s)".into(),
+                y_label: "S_zeta (m2 s/rad)".into(),
+                series: waves,
+            },
+            Panel {
+                title: format!("Midship bending moment spectra (long-crested), {}", condition_label(r)),
+                x_label: "wave frequency omega_0 (rad/s)".into(),
+                y_label: "S_M over omega_0 ((MN m)2 s/rad)".into(),
+                series: responses,
+            },
+        ],
+        2,
+        1,
+    )
+}
+
+fn sci(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+/// `summary.md`.
+pub fn summary(a: &Assessment) -> String {
+    let ship = &a.ship;
+    let p = Provenance::of(ship);
+    let mut s = String::new();
+    let _ = writeln!(s, "# Springing assessment: {}\n", ship.name);
+    let _ = writeln!(
+        s,
+        "Generated by springing {} from `{}` (SHA-256 `{}`).\n",
+        p.engine_version, p.input_file, p.input_sha256
+    );
+    let _ = writeln!(s, "**Conventions.** {}\n", p.conventions);
+    let _ = writeln!(s, "## Principal data\n");
+    let hull = ship.hull.as_ref();
+    let beam = hull.map_or(0.0, |h| h.stations.iter().map(|s| s.beam()).fold(0.0, f64::max));
+    let _ = writeln!(s, "| item | value |\n|---|---|");
+    let _ = writeln!(s, "| L_pp | {:.2} m |", ship.length_pp);
+    let _ = writeln!(s, "| largest waterline beam B | {:.2} m |", beam);
+    if let Some(h) = hull {
+        let _ = writeln!(s, "| draft T | {:.3} m |", h.draft);
+        let _ = writeln!(s, "| displacement | {:.4e} kg |", ship.water_density * h.displacement_volume());
+        let _ = writeln!(s, "| stations | {} |", h.stations.len());
+    }
+    let _ = writeln!(s, "| water density | {} kg/m³ |", ship.water_density);
+    let _ = writeln!(s, "| total mass | {:.4e} kg |", a.modes.total_mass);
+    let _ = writeln!(s, "| x_G | {:.3} m from AP |", a.modes.centre_of_gravity);
+    if let Some(e) = ship.equilibrium() {
+        let _ = writeln!(
+            s,
+            "| equilibrium | mass − displacement {:+.3} %, x_G − x_B {:+.3} % of L_pp |",
+            100.0 * e.mass_imbalance,
+            100.0 * e.trim_imbalance
+        );
+    }
+    let _ = writeln!(s, "| beam elements / flexible modes | {} / {} |", ship.analysis.elements, ship.analysis.flexible_modes);
+    let _ = writeln!(
+        s,
+        "| 3-D correction J_n | {} |",
+        if ship.analysis.three_d_correction {
+            "on (Lewis 1929 ellipsoid values, Tupper Table 11.2)"
+        } else {
+            "off"
+        }
+    );
+    let _ = writeln!(s, "\n## Natural frequencies\n");
+    let _ = writeln!(s, "| mode | dry (Hz) | wet, zero speed (Hz) | wet (rad/s) | J_n | dry share of wet mode |\n|---|---|---|---|---|---|");
+    for m in &a.modes.modes {
+        let wet = a.wet.iter().find(|w| w.index == m.index);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {:.3} | {} |",
+            m.name(),
+            if m.index < 2 { "0 (rigid)".to_string() } else { format!("{:.4}", m.frequency_hz) },
+            wet.map_or("—".into(), |w| format!("{:.4}", w.frequency_hz)),
+            wet.map_or("—".into(), |w| format!("{:.4}", w.omega)),
+            a.added_mass_factors[m.index],
+            wet.map_or("—".into(), |w| format!("{:.3}", w.dry_share)),
+        );
+    }
+    if let Some(w2) = a.wet.iter().find(|w| w.index == 2) {
+        let _ = writeln!(
+            s,
+            "\n**Springing frequency** (2-node wet, zero speed): **{:.4} Hz** ({:.4} rad/s, period {:.2} s).",
+            w2.frequency_hz,
+            w2.omega,
+            1.0 / w2.frequency_hz
+        );
+    }
+    let _ = writeln!(s, "\n![mode shapes](modes.svg)\n\n![sections](sections.svg)\n");
+    let _ = writeln!(s, "## Peak 2-node response per condition\n");
+    let _ = writeln!(s, "Largest |xi_2| near the springing resonance (|omega_e| within ±20 % of the 2-node wet frequency) and over all frequencies (usually the quasi-static wave-frequency response).\n");
+    let _ = writeln!(s, "| # | condition | resonant peak |xi_2| (m/m) | at omega_e (rad/s) | at omega_0 (rad/s) | lambda/L | overall peak |xi_2| | at omega_e | frequencies (refined) | outputs |\n|---|---|---|---|---|---|---|---|---|---|");
+    let wet2 = a.wet.iter().find(|w| w.index == 2).map(|w| w.omega);
+    for (i, c) in a.conditions.iter().enumerate() {
+        let r = &c.response;
+        let (pk, we, w0) = wet2
+            .and_then(|w| two_node_peak(r, Some(w)))
+            .unwrap_or((0.0, f64::NAN, f64::NAN));
+        let (gk, gwe, _) = two_node_peak(r, None).unwrap_or((0.0, f64::NAN, f64::NAN));
+        let mut links = format!("[RAO plot](rao_{i}.svg), [RAO table](rao_{i}.csv)");
+        if !ship.sea_states.is_empty() {
+            let _ = write!(links, ", [M(x)](bending_moment_{i}.svg), [spectra](spectra_{i}.svg)");
+        }
+        let _ = writeln!(
+            s,
+            "| {i} | {} | {} | {:.4} | {:.4} | {:.3} | {} | {:.4} | {} ({}) | {links} |",
+            condition_label(r),
+            sci(pk),
+            we,
+            w0,
+            wavelength_ratio(w0, ship.gravity, ship.length_pp),
+            sci(gk),
+            gwe,
+            r.frequencies.len(),
+            r.refined
+        );
+    }
+    if !ship.sea_states.is_empty() {
+        let _ = writeln!(s, "\n## Irregular seas: midship vertical bending moment\n");
+        let _ = writeln!(s, "Force summation; springing share = variance at |omega_e| ≥ {SPRINGING_BAND_START} × the 2-node wet frequency; expected maximum over the sea state's duration (Rayleigh).\n");
+        let _ = writeln!(s, "| # | condition | sea state | RMS (MN m) | expected max (MN m) | Tz (s) | bandwidth | springing share | RMS heave (m) | RMS bow accel. (m/s²) |\n|---|---|---|---|---|---|---|---|---|---|");
+        for (i, c) in a.conditions.iter().enumerate() {
+            for ss in &c.sea_states {
+                let m = &ss.bending_moment_midship;
+                let _ = writeln!(
+                    s,
+                    "| {i} | {} | {} | {:.2} | {:.2} | {:.2} | {:.3} | {:.1} % | {:.3} | {:.3} |",
+                    condition_label(&c.response),
+                    ss.name,
+                    m.rms / 1e6,
+                    m.expected_maximum / 1e6,
+                    m.zero_crossing_period,
+                    m.bandwidth,
+                    100.0 * ss.springing_variance_fraction,
+                    ss.heave.rms,
+                    ss.bow_acceleration.rms
+                );
+            }
+        }
+        if ship.fatigue.is_some() {
+            let _ = writeln!(s, "\n## Fatigue (damage per hour)\n");
+            let _ = writeln!(s, "| # | condition | sea state | location | RMS stress (MPa) | narrow band | Dirlik | springing share (Dirlik) |\n|---|---|---|---|---|---|---|---|");
+            for (i, c) in a.conditions.iter().enumerate() {
+                for ss in &c.sea_states {
+                    for f in &ss.fatigue {
+                        let _ = writeln!(
+                            s,
+                            "| {i} | {} | {} | {} (x = {:.1} m) | {:.2} | {} | {} | {:.1} % |",
+                            condition_label(&c.response),
+                            ss.name,
+                            f.name,
+                            f.x,
+                            f.stress_rms,
+                            sci(f.narrow_band),
+                            sci(f.dirlik),
+                            100.0 * f.springing_share
+                        );
+                    }
+                }
+            }
+        }
+    }
+    let _ = writeln!(s, "\n## Run\n");
+    let t = &a.timings;
+    let _ = writeln!(
+        s,
+        "Wall-clock times: dry modes {:.3} s, sections {:.2} s (up to omega_e = {:.3} rad/s, {} frequencies), strip model and wet modes {:.3} s, responses {:.2} s, statistics {:.3} s.\n",
+        t.dry_modes,
+        t.sections,
+        a.section_frequency_limit.0,
+        a.sections.omega.len(),
+        t.strip_and_wet_modes,
+        t.responses,
+        t.statistics
+    );
+    if a.warnings.is_empty() {
+        let _ = writeln!(s, "No warnings.");
+    } else {
+        let _ = writeln!(s, "Warnings:\n");
+        for w in &a.warnings {
+            let _ = writeln!(s, "- {w}");
+        }
+    }
+    s
+}
+
+/// Every output file of the assessment, rendered in memory.
+pub fn outputs(a: &Assessment) -> Result<Vec<OutputFile>, PlotError> {
+    let file = |name: &str, contents: String| OutputFile {
+        name: name.to_string(),
+        contents,
+    };
+    let mut out = vec![
+        file("summary.md", summary(a)),
+        file("results.json", format!("{}\n", rounded(results_json(a)))),
+        file("modes.svg", modes_plot(a)?),
+        file("sections.svg", sections_plot(a)?),
+    ];
+    for i in 0..a.conditions.len() {
+        out.push(file(&format!("rao_{i}.csv"), rao_csv(a, i)));
+        out.push(file(&format!("rao_{i}.svg"), rao_plot(a, i)?));
+        if !a.ship.sea_states.is_empty() {
+            out.push(file(&format!("bending_moment_{i}.svg"), hull_moment_plot(a, i)?));
+            out.push(file(&format!("spectra_{i}.svg"), spectra_plot(a, i)?));
+        }
+    }
+    Ok(out)
+}
+
+/// Writes `files` into `dir` (created if needed): each file goes to a
+/// temporary name in the same directory and is renamed into place, so an
+/// interrupted run leaves either the old or the new file, never half of
+/// one. On failure the temporary files are removed.
+pub fn write_outputs(dir: &Path, files: &[OutputFile]) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let pid = std::process::id();
+    let mut temporary = Vec::new();
+    let result = (|| {
+        for f in files {
+            let tmp = dir.join(format!(".{}.{pid}.tmp", f.name));
+            std::fs::write(&tmp, &f.contents)?;
+            temporary.push((tmp, dir.join(&f.name)));
+        }
+        for (tmp, target) in &temporary {
+            std::fs::rename(tmp, target)?;
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        for (tmp, _) in &temporary {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+    result
+}
