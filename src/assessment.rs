@@ -155,7 +155,10 @@ fn transfer(
         .zip(&we)
         .map(|(w, e)| -e * e * w)
         .collect();
-    let moments = cuts.iter().map(|&c| response.bending_moment(c, true)).collect();
+    let moments = cuts
+        .iter()
+        .map(|&c| response.bending_moment(c, true))
+        .collect();
     (heave, accel, moments)
 }
 
@@ -183,15 +186,21 @@ fn spectrum_of(
 impl Assessment {
     /// Runs the pipeline. `progress(stage, done, total)` is called from
     /// worker threads.
-    pub fn new(ship: &Ship, progress: &(dyn Fn(Stage, usize, usize) + Sync)) -> Result<Assessment, Error> {
-        let hull = ship.hull.as_ref().ok_or_else(|| crate::InputError::Invalid {
-            file: ship.file.clone(),
-            errors: vec![crate::FieldError::new(
-                "hull",
-                "missing",
-                "a [hull] table (see docs/ship-format.md)",
-            )],
-        })?;
+    pub fn new(
+        ship: &Ship,
+        progress: &(dyn Fn(Stage, usize, usize) + Sync),
+    ) -> Result<Assessment, Error> {
+        let hull = ship
+            .hull
+            .as_ref()
+            .ok_or_else(|| crate::InputError::Invalid {
+                file: ship.file.clone(),
+                errors: vec![crate::FieldError::new(
+                    "hull",
+                    "missing",
+                    "a [hull] table (see docs/ship-format.md)",
+                )],
+            })?;
         let mut timings = Timings::default();
         let mut warnings = Vec::new();
         if let Some(e) = ship.equilibrium() {
@@ -236,13 +245,17 @@ impl Assessment {
         }
         let find = |list: &Vec<Condition>, c: &Condition| {
             list.iter().position(|d| {
-                d.speed == c.speed && (d.heading - c.heading).rem_euclid(std::f64::consts::TAU) < 1e-12
+                d.speed == c.speed
+                    && (d.heading - c.heading).rem_euclid(std::f64::consts::TAU) < 1e-12
             })
         };
         for c in &conditions {
             for &s in &spreads {
                 for (theta, _) in spreading(s) {
-                    let d = Condition::from_knots_and_degrees(c.speed_knots, c.heading_deg + theta.to_degrees());
+                    let d = Condition::from_knots_and_degrees(
+                        c.speed_knots,
+                        c.heading_deg + theta.to_degrees(),
+                    );
                     if find(&directions, &d).is_none() {
                         directions.push(d);
                     }
@@ -252,8 +265,13 @@ impl Assessment {
 
         // Sections on an encounter grid covering every direction.
         let floor = min_encounter_frequency(ship.gravity, ship.length_pp);
-        let beam_max = hull.stations.iter().map(|s| s.beam()).fold(0.0_f64, f64::max);
-        let cap = (MAX_SECTION_FREQUENCY_PARAMETER * 2.0 * ship.gravity / beam_max.max(1e-9)).sqrt();
+        let beam_max = hull
+            .stations
+            .iter()
+            .map(|s| s.beam())
+            .fold(0.0_f64, f64::max);
+        let cap =
+            (MAX_SECTION_FREQUENCY_PARAMETER * 2.0 * ship.gravity / beam_max.max(1e-9)).sqrt();
         let mut lo = f64::INFINITY;
         let mut hi: f64 = modes.modes.get(2).map_or(0.0, |m| 1.05 * m.omega);
         for d in &directions {
@@ -321,7 +339,10 @@ impl Assessment {
             .unwrap_or_default();
         let cut_list: Vec<usize> = (0..model.summation.cuts.len()).collect();
         let wet2 = model.wet.iter().find(|w| w.index == 2).map(|w| w.omega);
-        let band = (SPRINGING_BAND_START * wet2.unwrap_or(f64::INFINITY), f64::INFINITY);
+        let band = (
+            SPRINGING_BAND_START * wet2.unwrap_or(f64::INFINITY),
+            f64::INFINITY,
+        );
         let (wmin, wmax) = (base[0], base[base.len() - 1]);
         let mut results = Vec::with_capacity(conditions.len());
         for c in &conditions {
@@ -332,11 +353,17 @@ impl Assessment {
                 let dirs: Vec<(&ConditionResponse, f64)> = spreading(sea.spreading_exponent)
                     .into_iter()
                     .map(|(theta, w)| {
-                        let d = Condition::from_knots_and_degrees(c.speed_knots, c.heading_deg + theta.to_degrees());
+                        let d = Condition::from_knots_and_degrees(
+                            c.speed_knots,
+                            c.heading_deg + theta.to_degrees(),
+                        );
                         (&responses[find(&directions, &d).unwrap_or(0)], w)
                     })
                     .collect();
-                let tf: Vec<_> = dirs.iter().map(|(r, _)| transfer(r, &modes, &cut_list)).collect();
+                let tf: Vec<_> = dirs
+                    .iter()
+                    .map(|(r, _)| transfer(r, &modes, &cut_list))
+                    .collect();
                 let part = |pick: &dyn Fn(usize) -> Vec<Complex64>| -> ResponseSpectrum {
                     let parts: Vec<(&ConditionResponse, f64, Vec<Complex64>)> = dirs
                         .iter()
@@ -384,10 +411,15 @@ impl Assessment {
                                     name: loc.name.clone(),
                                     x: model.summation.cuts[fatigue_cuts[i]],
                                     stress_rms: m[0].sqrt(),
-                                    narrow_band: narrow_band_damage_rate(&f.sn_curve, m[0], m[2]) * 3600.0,
+                                    narrow_band: narrow_band_damage_rate(&f.sn_curve, m[0], m[2])
+                                        * 3600.0,
                                     dirlik,
                                     dirlik_without_springing: without,
-                                    springing_share: if dirlik > 0.0 { (1.0 - without / dirlik).max(0.0) } else { 0.0 },
+                                    springing_share: if dirlik > 0.0 {
+                                        (1.0 - without / dirlik).max(0.0)
+                                    } else {
+                                        0.0
+                                    },
                                 }
                             })
                             .collect()

@@ -242,7 +242,15 @@ fn modes_plot(a: &Assessment) -> Result<String, PlotError> {
         .modes
         .iter()
         .filter(|m| m.index >= 2)
-        .map(|m| Series::new(m.name(), x.iter().copied().zip(m.deflection.iter().copied()).collect()))
+        .map(|m| {
+            Series::new(
+                m.name(),
+                x.iter()
+                    .copied()
+                    .zip(m.deflection.iter().copied())
+                    .collect(),
+            )
+        })
         .collect();
     let wet = a
         .wet
@@ -250,8 +258,15 @@ fn modes_plot(a: &Assessment) -> Result<String, PlotError> {
         .filter(|w| w.index >= 2)
         .map(|w| {
             Series::new(
-                format!("{} wet {:.3} Hz", a.modes.modes[w.index].name(), w.frequency_hz),
-                x.iter().copied().zip(w.deflection.iter().copied()).collect(),
+                format!(
+                    "{} wet {:.3} Hz",
+                    a.modes.modes[w.index].name(),
+                    w.frequency_hz
+                ),
+                x.iter()
+                    .copied()
+                    .zip(w.deflection.iter().copied())
+                    .collect(),
             )
         })
         .collect();
@@ -289,7 +304,11 @@ fn sections_plot(a: &Assessment) -> Result<String, PlotError> {
             .map(|&i| {
                 Series::new(
                     format!("x = {:.1} m", s.stations[i].x),
-                    s.omega.iter().enumerate().map(|(k, w)| (*w, get(i, k))).collect(),
+                    s.omega
+                        .iter()
+                        .enumerate()
+                        .map(|(k, w)| (*w, get(i, k)))
+                        .collect(),
                 )
             })
             .collect()
@@ -326,11 +345,18 @@ fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
         series,
     };
     let two = 2.min(a.modes.modes.len() - 1);
-    let mut bm_md = Series::new("mode displacement", pts(amp(&r.bending_moment(a.midship_cut, false))));
+    let mut bm_md = Series::new(
+        "mode displacement",
+        pts(amp(&r.bending_moment(a.midship_cut, false))),
+    );
     bm_md.dashed = true;
     svg(
         &[
-            panel("Heave RAO", "|heave| (m/m)", vec![Series::new("", pts(amp(&r.coordinate(0))))]),
+            panel(
+                "Heave RAO",
+                "|heave| (m/m)",
+                vec![Series::new("", pts(amp(&r.coordinate(0))))],
+            ),
             panel(
                 "Pitch RAO",
                 "|pitch| (rad/m)",
@@ -373,7 +399,10 @@ fn hull_moment_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
         .collect();
     svg(
         &[Panel {
-            title: format!("RMS vertical bending moment along the hull, {}", condition_label(&c.response)),
+            title: format!(
+                "RMS vertical bending moment along the hull, {}",
+                condition_label(&c.response)
+            ),
             x_label: "x from AP (m)".into(),
             y_label: "RMS bending moment (MN m)".into(),
             series,
@@ -392,7 +421,10 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     let mut responses = Vec::new();
     for sea in &a.ship.sea_states {
         let s = WaveSpectrum::new(sea);
-        waves.push(Series::new(sea.name.clone(), w.iter().map(|x| (*x, s.density(*x))).collect()));
+        waves.push(Series::new(
+            sea.name.clone(),
+            w.iter().map(|x| (*x, s.density(*x))).collect(),
+        ));
         responses.push(Series::new(
             sea.name.clone(),
             w.iter()
@@ -410,7 +442,10 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
                 series: waves,
             },
             Panel {
-                title: format!("Midship bending moment spectra (long-crested), {}", condition_label(r)),
+                title: format!(
+                    "Midship bending moment spectra (long-crested), {}",
+                    condition_label(r)
+                ),
                 x_label: "wave frequency omega_0 (rad/s)".into(),
                 y_label: "S_M over omega_0 ((MN m)2 s/rad)".into(),
                 series: responses,
@@ -443,13 +478,19 @@ pub fn summary(a: &Assessment) -> String {
     let _ = writeln!(s, "**Conventions.** {}\n", p.conventions);
     let _ = writeln!(s, "## Principal data\n");
     let hull = ship.hull.as_ref();
-    let beam = hull.map_or(0.0, |h| h.stations.iter().map(|s| s.beam()).fold(0.0, f64::max));
+    let beam = hull.map_or(0.0, |h| {
+        h.stations.iter().map(|s| s.beam()).fold(0.0, f64::max)
+    });
     let _ = writeln!(s, "| item | value |\n|---|---|");
     let _ = writeln!(s, "| L_pp | {:.2} m |", ship.length_pp);
     let _ = writeln!(s, "| largest waterline beam B | {:.2} m |", beam);
     if let Some(h) = hull {
         let _ = writeln!(s, "| draft T | {:.3} m |", h.draft);
-        let _ = writeln!(s, "| displacement | {:.4e} kg |", ship.water_density * h.displacement_volume());
+        let _ = writeln!(
+            s,
+            "| displacement | {:.4e} kg |",
+            ship.water_density * h.displacement_volume()
+        );
         let _ = writeln!(s, "| stations | {} |", h.stations.len());
     }
     let _ = writeln!(s, "| water density | {} kg/m³ |", ship.water_density);
@@ -463,7 +504,11 @@ pub fn summary(a: &Assessment) -> String {
             100.0 * e.trim_imbalance
         );
     }
-    let _ = writeln!(s, "| beam elements / flexible modes | {} / {} |", ship.analysis.elements, ship.analysis.flexible_modes);
+    let _ = writeln!(
+        s,
+        "| beam elements / flexible modes | {} / {} |",
+        ship.analysis.elements, ship.analysis.flexible_modes
+    );
     let _ = writeln!(
         s,
         "| 3-D correction J_n | {} |",
@@ -481,7 +526,11 @@ pub fn summary(a: &Assessment) -> String {
             s,
             "| {} | {} | {} | {} | {:.3} | {} |",
             m.name(),
-            if m.index < 2 { "0 (rigid)".to_string() } else { format!("{:.4}", m.frequency_hz) },
+            if m.index < 2 {
+                "0 (rigid)".to_string()
+            } else {
+                format!("{:.4}", m.frequency_hz)
+            },
             wet.map_or("—".into(), |w| format!("{:.4}", w.frequency_hz)),
             wet.map_or("—".into(), |w| format!("{:.4}", w.omega)),
             a.added_mass_factors[m.index],
@@ -497,20 +546,26 @@ pub fn summary(a: &Assessment) -> String {
             1.0 / w2.frequency_hz
         );
     }
-    let _ = writeln!(s, "\n![mode shapes](modes.svg)\n\n![sections](sections.svg)\n");
+    let _ = writeln!(
+        s,
+        "\n![mode shapes](modes.svg)\n\n![sections](sections.svg)\n"
+    );
     let _ = writeln!(s, "## Peak 2-node response per condition\n");
     let _ = writeln!(s, "Largest |xi_2| near the springing resonance (|omega_e| within ±20 % of the 2-node wet frequency) and over all frequencies (usually the quasi-static wave-frequency response).\n");
     let _ = writeln!(s, "| # | condition | resonant peak |xi_2| (m/m) | at omega_e (rad/s) | at omega_0 (rad/s) | lambda/L | overall peak |xi_2| | at omega_e | frequencies (refined) | outputs |\n|---|---|---|---|---|---|---|---|---|---|");
     let wet2 = a.wet.iter().find(|w| w.index == 2).map(|w| w.omega);
     for (i, c) in a.conditions.iter().enumerate() {
         let r = &c.response;
-        let (pk, we, w0) = wet2
-            .and_then(|w| two_node_peak(r, Some(w)))
-            .unwrap_or((0.0, f64::NAN, f64::NAN));
+        let (pk, we, w0) =
+            wet2.and_then(|w| two_node_peak(r, Some(w)))
+                .unwrap_or((0.0, f64::NAN, f64::NAN));
         let (gk, gwe, _) = two_node_peak(r, None).unwrap_or((0.0, f64::NAN, f64::NAN));
         let mut links = format!("[RAO plot](rao_{i}.svg), [RAO table](rao_{i}.csv)");
         if !ship.sea_states.is_empty() {
-            let _ = write!(links, ", [M(x)](bending_moment_{i}.svg), [spectra](spectra_{i}.svg)");
+            let _ = write!(
+                links,
+                ", [M(x)](bending_moment_{i}.svg), [spectra](spectra_{i}.svg)"
+            );
         }
         let _ = writeln!(
             s,
@@ -611,7 +666,10 @@ pub fn outputs(a: &Assessment) -> Result<Vec<OutputFile>, PlotError> {
         out.push(file(&format!("rao_{i}.csv"), rao_csv(a, i)));
         out.push(file(&format!("rao_{i}.svg"), rao_plot(a, i)?));
         if !a.ship.sea_states.is_empty() {
-            out.push(file(&format!("bending_moment_{i}.svg"), hull_moment_plot(a, i)?));
+            out.push(file(
+                &format!("bending_moment_{i}.svg"),
+                hull_moment_plot(a, i)?,
+            ));
             out.push(file(&format!("spectra_{i}.svg"), spectra_plot(a, i)?));
         }
     }

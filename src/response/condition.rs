@@ -65,9 +65,13 @@ impl<'a> ResponseModel<'a> {
         let nodes = modes.x();
         let mut cuts: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         cuts.extend([0.5 * ship.length_pp, nodes[0], nodes[nodes.len() - 1]]);
-        let summation = LoadSummation::new(modes, &ship.structure, &cuts);
+        let mut summation = LoadSummation::new(modes, &ship.structure, &cuts);
         let factors = ship.analysis.three_d_correction.then(|| {
-            let beam = hull.stations.iter().map(|s| s.beam()).fold(0.0_f64, f64::max);
+            let beam = hull
+                .stations
+                .iter()
+                .map(|s| s.beam())
+                .fold(0.0_f64, f64::max);
             StripModel::lewis_factors(modes, ship.length_pp, beam)
         });
         let strip = StripModel::new(
@@ -81,6 +85,17 @@ impl<'a> ResponseModel<'a> {
             ship.gravity,
         );
         let structure = ModalStructure::new(modes, &ship.structure.damping);
+        summation.material_damping = modes
+            .modes
+            .iter()
+            .map(|m| {
+                if m.index < 2 || m.omega <= 0.0 {
+                    0.0
+                } else {
+                    2.0 * structure.damping_ratio[m.index] / m.omega
+                }
+            })
+            .collect();
         let wet = super::wet::wet_modes(modes, &structure, &strip, 0..modes.modes.len());
         ResponseModel {
             modes,
@@ -104,7 +119,7 @@ impl<'a> ResponseModel<'a> {
         let sectional = self.strip.sectional_loads(condition, omega_wave);
         let c = self.strip.generalized(&sectional);
         let xi = self.structure.solve(&c, &self.strip.restoring)?;
-        // ΔF = ω² (A_J − A_2D) ξ, A_2D,kl = A_J,kl / √(J_k J_l).
+        // ΔF = ω² (A_J − A_2D) ξ, A_2D,kl = A_J,kl / pair factor.
         let j = &self.strip.added_mass_factors;
         let w2 = c.omega_encounter * c.omega_encounter;
         let n = xi.len();
@@ -112,7 +127,7 @@ impl<'a> ResponseModel<'a> {
             .map(|k| {
                 (0..n)
                     .map(|l| {
-                        let s = (j[k] * j[l]).sqrt();
+                        let s = crate::strip::three_d::pair_factor(j, k, l);
                         w2 * c.radiation.added_mass[(k, l)] * (1.0 - 1.0 / s) * xi[l]
                     })
                     .sum()
@@ -143,7 +158,9 @@ impl<'a> ResponseModel<'a> {
     pub fn condition(&self, condition: Condition, base: &[f64], refine: bool) -> ConditionResponse {
         let (lo, hi) = base
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| (a.min(w), b.max(w)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| {
+                (a.min(w), b.max(w))
+            });
         let mut grid: Vec<f64> = base.to_vec();
         let mut widths = Vec::new();
         if refine {
@@ -151,9 +168,14 @@ impl<'a> ResponseModel<'a> {
                 let zeta = self.damping_ratio(wet.index, wet.omega, condition.speed);
                 for we in resonance_cluster(wet.omega, zeta) {
                     grid.extend(
-                        wave_frequencies_for_encounter(we, condition.speed, condition.heading, self.strip.gravity())
-                            .into_iter()
-                            .filter(|w| *w >= lo && *w <= hi),
+                        wave_frequencies_for_encounter(
+                            we,
+                            condition.speed,
+                            condition.heading,
+                            self.strip.gravity(),
+                        )
+                        .into_iter()
+                        .filter(|w| *w >= lo && *w <= hi),
                     );
                 }
                 widths.push((wet.index, 0.05 * zeta * wet.omega));
@@ -231,7 +253,13 @@ impl ConditionResponse {
     pub fn displacement_at(&self, modes: &DryModes, x: f64, flexible_only: bool) -> Vec<Complex64> {
         let first = if flexible_only { 2 } else { 0 };
         let psi: Vec<f64> = (0..modes.modes.len())
-            .map(|r| if r < first { 0.0 } else { modes.deflection_at(r, x) })
+            .map(|r| {
+                if r < first {
+                    0.0
+                } else {
+                    modes.deflection_at(r, x)
+                }
+            })
             .collect();
         self.frequencies
             .iter()

@@ -1,7 +1,10 @@
 //! Vertical bending moment and shear force by two routes (THEORY.md §8).
 //!
-//! **Mode displacement**: M(x) = Σ_r M_r(x) ξ_r, Q(x) = Σ_r Q_r(x) ξ_r with
-//! the dry modal loads M_r, Q_r (rigid modes contribute zero). The modal
+//! **Mode displacement**: M(x) = Σ_r M_r(x) (1 + iωκ_r) ξ_r, likewise Q,
+//! with the dry modal loads M_r, Q_r (rigid modes contribute zero) and the
+//! modal structural damping read as material damping of the internal
+//! forces, κ_r = 2ζ_r/ω_r (without it the two routes differ by ≈ 2ζ in
+//! phase at a resonance: the damping force is internal). The modal
 //! loads at a cut x_c are those of the free dry mode, which is in
 //! equilibrium under its own inertia: M_r(x_c) = ω_r² [−∫_{x_A}^{x_c}
 //! (x_c − x) m ψ_r dx + ∫_{x_A}^{x_c} I_y Θ_r dx] (point masses included);
@@ -68,6 +71,10 @@ pub struct LoadSummation {
     pub modal_moment: Vec<Vec<f64>>,
     /// Q_r(x_c): `modal_shear[c][r]`, N per unit coordinate.
     pub modal_shear: Vec<Vec<f64>>,
+    /// κ_r = 2ζ_r/ω_r: the modal structural damping as material damping of
+    /// the internal forces, M = M_r (1 + iωκ_r) ξ_r (THEORY.md §2,
+    /// M = EI(φ' + κφ̇')); zero for rigid modes.
+    pub material_damping: Vec<f64>,
     girder: Vec<GirderPoint>,
     point_masses: Vec<(f64, f64, f64, Vec<f64>, Vec<f64>)>,
     generalized_mass: Vec<f64>,
@@ -141,6 +148,7 @@ impl LoadSummation {
             cuts,
             modal_moment: Vec::new(),
             modal_shear: Vec::new(),
+            material_damping: vec![0.0; n],
             girder,
             point_masses,
             generalized_mass: modes.modes.iter().map(|m| m.generalized_mass).collect(),
@@ -274,20 +282,29 @@ impl LoadSummation {
             };
             shear[c] += -s0 + r_cut;
         }
+        // Internal forces of mode r include its structural damping.
+        let damped: Vec<Complex64> = xi
+            .iter()
+            .zip(&self.material_damping)
+            .map(|(x, k)| x * Complex64::new(1.0, w * k))
+            .collect();
         let modal = |table: &Vec<Vec<f64>>| -> Vec<Complex64> {
             table
                 .iter()
-                .map(|row| row.iter().zip(xi).map(|(m, x)| m * x).sum())
+                .map(|row| row.iter().zip(&damped).map(|(m, x)| m * x).sum())
                 .collect()
         };
         let moment_modal = modal(&self.modal_moment);
         let shear_modal = modal(&self.modal_shear);
+        let span = self.cuts.last().unwrap_or(&0.0) - self.cuts.first().unwrap_or(&0.0);
+        // Relative to the largest moment, but at least to 1e-6 ρ g B L²
+        // (a hull that is not bent at all has only rounding to compare).
+        let breadth = model.breadth.iter().copied().fold(0.0_f64, f64::max);
         let scale = moment
             .iter()
             .map(|m| m.norm())
-            .fold(0.0_f64, f64::max)
+            .fold(1e-6 * rho_g * breadth * span * span, f64::max)
             .max(1e-300);
-        let span = self.cuts.last().unwrap_or(&0.0) - self.cuts.first().unwrap_or(&0.0);
         let closure = match (moment.last(), shear.last()) {
             (Some(m), Some(s)) => (m.norm() + s.norm() * span) / scale,
             _ => 0.0,

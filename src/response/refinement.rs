@@ -15,7 +15,12 @@
 
 /// Every wave frequency ω₀ > 0 with |ω₀ − (ω₀²/g) U cos β| = ω_e (ω_e > 0),
 /// sorted.
-pub fn wave_frequencies_for_encounter(omega_encounter: f64, speed: f64, heading: f64, gravity: f64) -> Vec<f64> {
+pub fn wave_frequencies_for_encounter(
+    omega_encounter: f64,
+    speed: f64,
+    heading: f64,
+    gravity: f64,
+) -> Vec<f64> {
     let c = speed * heading.cos() / gravity;
     let mut roots = Vec::new();
     if c.abs() < 1e-14 {

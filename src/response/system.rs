@@ -63,7 +63,11 @@ impl ModalStructure {
 
     /// Z(ω) of the coupled system at encounter frequency ω with A, B of
     /// `c` and restoring `restoring`.
-    pub fn impedance(&self, c: &FrequencyCoefficients, restoring: &DMatrix<f64>) -> DMatrix<Complex64> {
+    pub fn impedance(
+        &self,
+        c: &FrequencyCoefficients,
+        restoring: &DMatrix<f64>,
+    ) -> DMatrix<Complex64> {
         let n = self.modes();
         let w = c.omega_encounter;
         let (a, b) = (&c.radiation.added_mass, &c.radiation.damping);
@@ -87,14 +91,23 @@ impl ModalStructure {
     /// ξ: the generalized-coordinate RAOs per unit wave amplitude (m per m
     /// for the normalisation ψ_r = 1 at the bow), or `None` if Z is
     /// singular.
-    pub fn solve(&self, c: &FrequencyCoefficients, restoring: &DMatrix<f64>) -> Option<Vec<Complex64>> {
+    pub fn solve(
+        &self,
+        c: &FrequencyCoefficients,
+        restoring: &DMatrix<f64>,
+    ) -> Option<Vec<Complex64>> {
         let z = self.impedance(c, restoring);
         let e = DVector::from_iterator(
             self.modes(),
-            c.froude_krylov.iter().zip(&c.diffraction).map(|(f, d)| f + d),
+            c.froude_krylov
+                .iter()
+                .zip(&c.diffraction)
+                .map(|(f, d)| f + d),
         );
         let xi = z.lu().solve(&e)?;
         let out: Vec<Complex64> = xi.iter().copied().collect();
-        out.iter().all(|v| v.re.is_finite() && v.im.is_finite()).then_some(out)
+        out.iter()
+            .all(|v| v.re.is_finite() && v.im.is_finite())
+            .then_some(out)
     }
 }

@@ -65,7 +65,12 @@ fn dominant(
     let n = structure.modes();
     let rad = model.radiation(omega, 0.0);
     let m = DMatrix::from_fn(n, n, |i, j| {
-        rad.added_mass[(i, j)] + if i == j { structure.generalized_mass[i] } else { 0.0 }
+        rad.added_mass[(i, j)]
+            + if i == j {
+                structure.generalized_mass[i]
+            } else {
+                0.0
+            }
     });
     let k = DMatrix::from_fn(n, n, |i, j| {
         restoring[(i, j)] + if i == j { structure.stiffness[i] } else { 0.0 }
@@ -73,7 +78,9 @@ fn dominant(
     let (values, vectors) = eigen(&m, &k)?;
     let share = |c: usize| {
         let col = vectors.column(c);
-        let total: f64 = (0..n).map(|s| structure.generalized_mass[s] * col[s] * col[s]).sum();
+        let total: f64 = (0..n)
+            .map(|s| structure.generalized_mass[s] * col[s] * col[s])
+            .sum();
         structure.generalized_mass[r] * col[r] * col[r] / total
     };
     let best = (0..n).max_by(|&a, &b| share(a).total_cmp(&share(b)))?;
@@ -137,8 +144,14 @@ pub fn wet_modes(
             }
         }
         let bow = deflection[nodes - 1];
-        let big = deflection.iter().fold(0.0_f64, |a, b| if b.abs() > a.abs() { *b } else { a });
-        let scale = if bow.abs() > 1e-6 * big.abs() { bow } else { big };
+        let big = deflection
+            .iter()
+            .fold(0.0_f64, |a, b| if b.abs() > a.abs() { *b } else { a });
+        let scale = if bow.abs() > 1e-6 * big.abs() {
+            bow
+        } else {
+            big
+        };
         out.push(WetMode {
             index: r,
             omega: w1,

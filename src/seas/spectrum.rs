@@ -57,7 +57,11 @@ impl WaveSpectrum {
     }
 
     /// From H_s (m), ω_p (rad/s) and γ (1 = Pierson–Moskowitz form).
-    pub fn from_parameters(significant_height: f64, peak_frequency: f64, gamma: f64) -> WaveSpectrum {
+    pub fn from_parameters(
+        significant_height: f64,
+        peak_frequency: f64,
+        gamma: f64,
+    ) -> WaveSpectrum {
         let mut s = WaveSpectrum {
             significant_height,
             peak_frequency,

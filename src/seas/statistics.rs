@@ -86,7 +86,12 @@ impl ResponseSpectrum {
 
     /// m₀, m₁, m₂, m₄.
     pub fn moments(&self) -> [f64; 4] {
-        [self.moment(0), self.moment(1), self.moment(2), self.moment(4)]
+        [
+            self.moment(0),
+            self.moment(1),
+            self.moment(2),
+            self.moment(4),
+        ]
     }
 
     /// The spectrum of the response c·H (density × c²).

@@ -90,15 +90,22 @@ struct Fields<'a> {
 
 impl Fields<'_> {
     fn push(&mut self, field: &str, value: impl std::fmt::Display, expected: &str) {
-        self.errors
-            .push(FieldError::new(format!("{}.{field}", self.base), value, expected));
+        self.errors.push(FieldError::new(
+            format!("{}.{field}", self.base),
+            value,
+            expected,
+        ));
     }
 
     /// `v` finite and `good`; records the problem otherwise.
     fn check(&mut self, field: &str, v: f64, good: &dyn Fn(f64) -> bool, expected: &str) -> bool {
         let ok = v.is_finite() && good(v);
         if !ok {
-            let expected = if v.is_finite() { expected } else { "a finite number" };
+            let expected = if v.is_finite() {
+                expected
+            } else {
+                "a finite number"
+            };
             self.push(field, v, expected);
         }
         ok
@@ -115,14 +122,13 @@ pub(super) fn sea_states(
     for (i, s) in raw.iter().enumerate() {
         let base = format!("sea_state[{i}]");
         let mut ok = true;
-        let mut c = Fields { base: base.clone(), errors: &mut *errors };
+        let mut c = Fields {
+            base: base.clone(),
+            errors: &mut *errors,
+        };
         if s.name.trim().is_empty() {
             ok = false;
-            c.push(
-                "name",
-                "\"\"",
-                "a non-empty name",
-            );
+            c.push("name", "\"\"", "a non-empty name");
         }
         ok &= c.check(
             "significant_height",
@@ -192,11 +198,7 @@ pub(super) fn sea_states(
             }
             (_, None, None) => {
                 ok = false;
-                c.push(
-                    "peak_period",
-                    "missing",
-                    "a peak period in s",
-                );
+                c.push("peak_period", "missing", "a peak period in s");
                 f64::NAN
             }
         };
@@ -260,9 +262,17 @@ pub(super) fn fatigue(
     errors: &mut Vec<FieldError>,
 ) -> Option<Fatigue> {
     let mut ok = true;
-    let mut c = Fields { base: "fatigue".to_string(), errors };
+    let mut c = Fields {
+        base: "fatigue".to_string(),
+        errors,
+    };
     let sn = &raw.sn_curve;
-    ok &= c.check("sn_curve.m", sn.m, &|v| v > 0.0 && v <= 20.0, "an S-N slope m, 0 < m <= 20");
+    ok &= c.check(
+        "sn_curve.m",
+        sn.m,
+        &|v| v > 0.0 && v <= 20.0,
+        "an S-N slope m, 0 < m <= 20",
+    );
     ok &= c.check(
         "sn_curve.log_a",
         sn.log_a,
@@ -330,11 +340,7 @@ pub(super) fn fatigue(
         );
         if l.name.trim().is_empty() {
             ok = false;
-            c.push(
-                &format!("location[{i}].name"),
-                "\"\"",
-                "a non-empty name",
-            );
+            c.push(&format!("location[{i}].name"), "\"\"", "a non-empty name");
         }
         ok &= a && b;
         locations.push(FatigueLocation {

@@ -171,12 +171,8 @@ impl<'a> StripModel<'a> {
         let station_x: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         let mut breaks = station_x.clone();
         breaks.extend_from_slice(cuts);
-        let mut quadrature = HullQuadrature::new(
-            modes,
-            station_x[0],
-            station_x[station_x.len() - 1],
-            &breaks,
-        );
+        let mut quadrature =
+            HullQuadrature::new(modes, station_x[0], station_x[station_x.len() - 1], &breaks);
         quadrature.add_probes(modes, cuts);
         let breadth = quadrature.x.iter().map(|&x| table.breadth(x)).collect();
         StripModel {
@@ -201,7 +197,13 @@ impl<'a> StripModel<'a> {
         modes
             .modes
             .iter()
-            .map(|m| if m.index < 2 { 1.0 } else { j.nodes(m.nodes.max(2)) })
+            .map(|m| {
+                if m.index < 2 {
+                    1.0
+                } else {
+                    j.nodes(m.nodes.max(2))
+                }
+            })
             .collect()
     }
 
@@ -289,10 +291,8 @@ impl<'a> StripModel<'a> {
             encounter_floored: loads.encounter_floored,
             radiation,
             froude_krylov: q.generalized_force(&loads.froude_krylov, &zero),
-            diffraction: q.generalized_force(
-                &loads.diffraction,
-                &speed_moment(&loads.diffraction, e),
-            ),
+            diffraction: q
+                .generalized_force(&loads.diffraction, &speed_moment(&loads.diffraction, e)),
         }
     }
 
@@ -345,7 +345,16 @@ impl ConditionCoefficients {
         density: f64,
         gravity: f64,
     ) -> ConditionCoefficients {
-        StripModel::new(modes, hull, sections, &[], None, length_pp, density, gravity)
-            .condition(condition, omega_wave)
+        StripModel::new(
+            modes,
+            hull,
+            sections,
+            &[],
+            None,
+            length_pp,
+            density,
+            gravity,
+        )
+        .condition(condition, omega_wave)
     }
 }

@@ -82,8 +82,10 @@ impl HullQuadrature {
             self.x.push(x);
             self.weight.push(0.0);
             let n = self.modes();
-            self.shape.push((0..n).map(|r| modes.deflection_at(r, x)).collect());
-            self.slope.push((0..n).map(|r| modes.slope_at(r, x)).collect());
+            self.shape
+                .push((0..n).map(|r| modes.deflection_at(r, x)).collect());
+            self.slope
+                .push((0..n).map(|r| modes.slope_at(r, x)).collect());
             self.probes += 1;
         }
     }

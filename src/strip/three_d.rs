@@ -19,15 +19,18 @@
 //! outside [5, 15] is clamped to the table's end (reported by
 //! [`JFactor::clamped`]).
 //!
-//! **How it is applied.** With J = diag(1, 1, J_2, J_3, …) (rigid modes
-//! uncorrected), A ← J^{1/2} A J^{1/2}: the flexible diagonal terms are
-//! scaled by J_n, the couplings by √(J_k J_l), which keeps A symmetric at
-//! zero speed and the reciprocity relations exact. Damping is not scaled.
+//! **How it is applied.** On the flexible block only: A_kl ← √(J_k J_l) A_kl
+//! for k, l ≥ 2 (the diagonal terms by J_n). The rigid modes and the
+//! rigid–flexible couplings are left as strip theory gives them, so that
+//! the rigid-hull limit (flexible coordinates → 0) is exactly the rigid
+//! ship's strip theory. This keeps A symmetric at zero speed and the
+//! reciprocity relations exact. Damping is not scaled.
 
 use nalgebra::DMatrix;
 
 /// L/B of the table columns.
-pub const LEWIS_LENGTH_BEAM: [f64; 11] = [5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
+pub const LEWIS_LENGTH_BEAM: [f64; 11] =
+    [5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
 /// J_2 (two-node) of Lewis's ellipsoids (Tupper Table 11.2).
 pub const LEWIS_J2: [f64; 11] = [
     0.700, 0.752, 0.787, 0.818, 0.840, 0.858, 0.872, 0.887, 0.900, 0.910, 0.919,
@@ -53,7 +56,11 @@ impl JFactor {
     pub fn new(length: f64, beam: f64) -> JFactor {
         let raw = length / beam;
         let (lo, hi) = (LEWIS_LENGTH_BEAM[0], LEWIS_LENGTH_BEAM[10]);
-        let lb = if raw.is_finite() { raw.clamp(lo, hi) } else { hi };
+        let lb = if raw.is_finite() {
+            raw.clamp(lo, hi)
+        } else {
+            hi
+        };
         let i = ((lb - lo).floor() as usize).min(9);
         let t = lb - LEWIS_LENGTH_BEAM[i];
         let at = |table: &[f64; 11]| table[i] + t * (table[i + 1] - table[i]);
@@ -81,11 +88,21 @@ impl JFactor {
     }
 }
 
-/// A ← J^{1/2} A J^{1/2} with `factors[r]` = J of mode r (1 for rigid).
+/// The factor on A_kl: √(J_k J_l) when both modes are flexible (k, l ≥ 2),
+/// else 1.
+pub fn pair_factor(factors: &[f64], k: usize, l: usize) -> f64 {
+    if k < 2 || l < 2 {
+        1.0
+    } else {
+        (factors[k] * factors[l]).sqrt()
+    }
+}
+
+/// A_kl ← [`pair_factor`] · A_kl with `factors[r]` = J_r of mode r.
 pub fn apply(added_mass: &mut DMatrix<f64>, factors: &[f64]) {
     for k in 0..added_mass.nrows() {
         for l in 0..added_mass.ncols() {
-            added_mass[(k, l)] *= (factors[k] * factors[l]).sqrt();
+            added_mass[(k, l)] *= pair_factor(factors, k, l);
         }
     }
 }
