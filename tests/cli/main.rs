@@ -363,3 +363,180 @@ fn coefficients_reject_bad_conditions() {
         assert!(err.contains(flag) && out.stdout.is_empty(), "{err}");
     }
 }
+
+/// The box barge with two conditions, two sea states (one short-crested)
+/// and fatigue data: a small but complete `springing run`.
+fn run_ship() -> String {
+    let good = std::fs::read_to_string(ship_path("box-barge.toml")).expect("read");
+    good + r#"
+[[condition]]
+speed_knots = 10.0
+heading_deg = 180.0
+
+[[condition]]
+speed_knots = 10.0
+heading_deg = 0.0
+
+[[sea_state]]
+name = "short-crested"
+spectrum = "jonswap"
+significant_height = 2.0
+peak_period = 6.0
+spreading_exponent = 2
+
+[[sea_state]]
+name = "swell"
+spectrum = "ittc"
+significant_height = 1.0
+zero_crossing_period = 8.0
+
+[fatigue]
+section_modulus = 1.5
+[fatigue.sn_curve]
+m = 3.0
+log_a = 12.164
+knee_cycles = 1.0e7
+"#
+}
+
+fn svg_texts(path: &std::path::Path) -> Vec<String> {
+    let text = std::fs::read_to_string(path).expect("svg");
+    let doc = roxmltree::Document::parse(&text)
+        .unwrap_or_else(|e| panic!("{}: not well-formed XML: {e}", path.display()));
+    assert_eq!(doc.root_element().tag_name().name(), "svg");
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(|t| t.trim().to_string())
+        .filter(|t| !t.is_empty())
+        .collect()
+}
+
+/// `springing run` writes summary.md, results.json (documented keys, all
+/// finite), CSV and SVG files; every SVG is well-formed XML with a title
+/// and labelled axes with units; summary.md links every SVG; no temporary
+/// files are left.
+#[test]
+fn run_writes_a_complete_assessment() {
+    let ship = write_temp("run-barge.toml", &run_ship());
+    let out = std::env::temp_dir().join(format!("springing-run-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = springing(&[
+        "run",
+        &ship.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("2-node wet frequency"));
+    let summary = std::fs::read_to_string(out.join("summary.md")).expect("summary");
+    let mut svgs = 0;
+    for entry in std::fs::read_dir(&out).expect("dir") {
+        let path = entry.expect("entry").path();
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        assert!(!name.contains(".tmp"), "temporary file left: {name}");
+        if name.ends_with(".svg") {
+            svgs += 1;
+            assert!(
+                summary.contains(&format!("({name})")),
+                "summary does not link {name}"
+            );
+            let texts = svg_texts(&path);
+            assert!(texts.len() >= 3, "{name}: no title or axis labels");
+            let labelled = texts
+                .iter()
+                .filter(|t| t.contains('(') && t.contains(')'))
+                .count();
+            assert!(
+                labelled >= 2,
+                "{name}: axis labels with units missing: {texts:?}"
+            );
+        }
+    }
+    assert!(svgs >= 2 + 3 * 2, "only {svgs} SVG files");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("json"))
+            .expect("valid JSON");
+    assert!(all_finite(&v));
+    for key in [
+        "conventions",
+        "ship",
+        "engine_version",
+        "input_sha256",
+        "dry_modes",
+        "wet_modes",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert!(v["wet_modes"][0]["frequency_hz"].is_number());
+    let c = &v["conditions"][1];
+    assert_eq!(c["heading_deg"], 0.0);
+    for key in ["heave", "pitch", "two_node", "bending_moment_midship"] {
+        let rao = c["rao"][key].as_array().expect(key);
+        assert_eq!(
+            rao.len(),
+            c["omega_wave"].as_array().unwrap().len(),
+            "{key}"
+        );
+    }
+    let s = &c["sea_states"][0];
+    for key in [
+        "bending_moment_midship_rms",
+        "bending_moment_midship_expected_max",
+        "springing_variance_fraction",
+    ] {
+        assert!(s[key].as_f64().is_some_and(|x| x >= 0.0), "{key}");
+    }
+    assert!(
+        s["fatigue_damage_per_hour"]["narrow_band"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    assert!(s["fatigue_damage_per_hour"]["dirlik"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(out.join("rao_0.csv")).expect("csv");
+    assert!(csv.starts_with("# springing") && csv.contains("Conventions"));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// Bad input to `run`: non-zero exit, the field named, and no output
+/// directory or file written.
+#[test]
+fn run_with_bad_input_writes_nothing() {
+    for (from, to, field) in [
+        (
+            "significant_height = 2.0",
+            "significant_height = -2.0",
+            "sea_state[0].significant_height",
+        ),
+        (
+            "section_modulus = 1.5",
+            "section_modulus = 0.0",
+            "fatigue.section_modulus",
+        ),
+        (
+            "heading_deg = 0.0",
+            "heading_deg = nan",
+            "condition[1].heading_deg",
+        ),
+    ] {
+        let ship = write_temp("run-bad.toml", &run_ship().replacen(from, to, 1));
+        let out = std::env::temp_dir().join(format!("springing-run-bad-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let o = springing(&[
+            "run",
+            &ship.display().to_string(),
+            "--out",
+            &out.display().to_string(),
+        ]);
+        assert!(!o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains(field) && err.contains("run-bad.toml"),
+            "{field}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(o.stdout.is_empty());
+        assert!(!out.exists(), "output written for bad input");
+    }
+}

@@ -7,14 +7,19 @@ use springing::seas::fatigue::{
 use springing::ship::SnCurve;
 
 fn curve(m: f64) -> SnCurve {
-    SnCurve { m, log_a: 12.164, knee_cycles: None, m_after_knee: m }
+    SnCurve {
+        m,
+        log_a: 12.164,
+        knee_cycles: None,
+        m_after_knee: m,
+    }
 }
 
 /// Γ(1 + m/2) and Γ(1 + m) for the integer slopes used (exact values).
 fn gamma_half(m: u32) -> f64 {
     match m {
         3 => 0.75 * std::f64::consts::PI.sqrt(), // Γ(5/2)
-        4 => 2.0,                                 // Γ(3)
+        4 => 2.0,                                // Γ(3)
         _ => unreachable!(),
     }
 }
@@ -67,7 +72,15 @@ fn dirlik_reduces_to_narrow_band_for_a_narrow_spectrum() {
     let m = narrow(2.0);
     let scale = 400.0 / m[0];
     let m = m.map(|v| v * scale);
-    for c in [curve(3.0), SnCurve { m: 3.0, log_a: 12.164, knee_cycles: Some(1e7), m_after_knee: 5.0 }] {
+    for c in [
+        curve(3.0),
+        SnCurve {
+            m: 3.0,
+            log_a: 12.164,
+            knee_cycles: Some(1e7),
+            m_after_knee: 5.0,
+        },
+    ] {
         let nb = narrow_band_damage_rate(&c, m[0], m[2]);
         let dk = dirlik_damage_rate(&c, m);
         println!("narrow: Dirlik/NB = {:.4}", dk / nb);
@@ -78,7 +91,12 @@ fn dirlik_reduces_to_narrow_band_for_a_narrow_spectrum() {
 /// S–N curve: continuous at the knee, flatter slope below it.
 #[test]
 fn sn_curve_is_continuous_at_the_knee() {
-    let c = SnCurve { m: 3.0, log_a: 12.164, knee_cycles: Some(1e7), m_after_knee: 5.0 };
+    let c = SnCurve {
+        m: 3.0,
+        log_a: 12.164,
+        knee_cycles: Some(1e7),
+        m_after_knee: 5.0,
+    };
     let sq = (10f64.powf(12.164) / 1e7).powf(1.0 / 3.0);
     let below = cycles_to_failure(&c, sq * (1.0 - 1e-12));
     let above = cycles_to_failure(&c, sq * (1.0 + 1e-12));
@@ -160,7 +178,11 @@ fn dirlik_matches_rainflow_counting_for_a_bimodal_spectrum() {
         for i in 0..n_per {
             let w = lo + (i as f64 + 0.5) * dw;
             let s = var / (hi - lo); // flat density
-            comps.push((w, (2.0 * s * dw).sqrt(), 2.0 * std::f64::consts::PI * rng.next()));
+            comps.push((
+                w,
+                (2.0 * s * dw).sqrt(),
+                2.0 * std::f64::consts::PI * rng.next(),
+            ));
         }
     }
     let mut m = [0.0; 4];
@@ -179,11 +201,18 @@ fn dirlik_matches_rainflow_counting_for_a_bimodal_spectrum() {
         .collect();
     let duration = samples as f64 * dt;
     let a = 10f64.powf(c.log_a);
-    let rf: f64 = rainflow(&x).iter().map(|(s, n)| n * s.powf(c.m) / a).sum::<f64>() / duration;
+    let rf: f64 = rainflow(&x)
+        .iter()
+        .map(|(s, n)| n * s.powf(c.m) / a)
+        .sum::<f64>()
+        / duration;
     let dk = dirlik_damage_rate(&c, m);
     let nb = narrow_band_damage_rate(&c, m[0], m[2]);
-    println!("bimodal: rainflow {rf:.4e}, Dirlik {dk:.4e} ({:+.1} %), narrow band {nb:.4e} ({:+.1} %)",
-        100.0 * (dk / rf - 1.0), 100.0 * (nb / rf - 1.0));
+    println!(
+        "bimodal: rainflow {rf:.4e}, Dirlik {dk:.4e} ({:+.1} %), narrow band {nb:.4e} ({:+.1} %)",
+        100.0 * (dk / rf - 1.0),
+        100.0 * (nb / rf - 1.0)
+    );
     assert!((dk / rf - 1.0).abs() < 0.12, "Dirlik/rainflow {}", dk / rf);
     assert!(nb > rf, "narrow band should be conservative");
 }

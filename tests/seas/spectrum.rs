@@ -25,14 +25,20 @@ fn spectra_have_the_stated_variance_and_periods() {
     assert!((m0 / 1.0 - 1.0).abs() < 1e-5, "PM m0 {m0} (Hs²/16 = 1)");
     let tz = 2.0 * std::f64::consts::PI * (m0 / moment(&pm, 2)).sqrt();
     let ratio = 8.0 / tz;
-    assert!((ratio - ittc_peak_to_zero_crossing()).abs() < 1e-3, "Tp/Tz {ratio}");
+    assert!(
+        (ratio - ittc_peak_to_zero_crossing()).abs() < 1e-3,
+        "Tp/Tz {ratio}"
+    );
     for gamma in [1.5, 3.3, 7.0] {
         let j = WaveSpectrum::from_parameters(3.0, 0.9, gamma);
         let m0 = moment(&j, 0);
         assert!((m0 / (9.0 / 16.0) - 1.0).abs() < 1e-4, "γ {gamma}: m0 {m0}");
         let dnv = 1.0 - 0.287 * gamma.ln();
         let rel = (j.normalisation() - dnv).abs() / dnv;
-        println!("γ = {gamma}: normalisation {:.4} vs DNV {dnv:.4} ({rel:.2e})", j.normalisation());
+        println!(
+            "γ = {gamma}: normalisation {:.4} vs DNV {dnv:.4} ({rel:.2e})",
+            j.normalisation()
+        );
         assert!(rel < 0.02, "γ {gamma}: {rel}");
         // The peak is at ω_p.
         let w: Vec<f64> = (0..2000).map(|i| 0.5 + 0.0005 * i as f64).collect();

@@ -1,6 +1,8 @@
 //! Spectral statistics against closed forms.
 
-use springing::seas::statistics::{expected_maximum, DirectionalSpectrum, ResponseSpectrum, Statistics};
+use springing::seas::statistics::{
+    expected_maximum, DirectionalSpectrum, ResponseSpectrum, Statistics,
+};
 
 /// A single-degree-of-freedom oscillator H = 1/(ω_n² − ω² + 2iζω_nω) under
 /// white noise S₀ (one-sided): m₀ = π S₀/(4ζω_n³), m₂ = π S₀/(4ζω_n), so

@@ -7,3 +7,4 @@ mod radiation;
 mod restoring;
 mod support;
 mod tabulated;
+mod three_d;
