@@ -20,7 +20,10 @@ fn barge_text() -> String {
     text.push_str("\n[analysis.frequencies]\nmin = 0.1\nmax = 3.0\ncount = 200\n");
     for speed in [0.0, 6.0, 12.0] {
         for heading in [180.0, 135.0, 90.0, 45.0, 0.0] {
-            let _ = write!(text, "\n[[condition]]\nspeed_knots = {speed}\nheading_deg = {heading}\n");
+            let _ = write!(
+                text,
+                "\n[[condition]]\nspeed_knots = {speed}\nheading_deg = {heading}\n"
+            );
         }
     }
     for (hs, tp) in [(1.0, 5.0), (2.0, 6.5), (3.0, 8.0), (4.0, 9.5)] {
@@ -29,7 +32,9 @@ fn barge_text() -> String {
             "\n[[sea_state]]\nname = \"Hs {hs}\"\nspectrum = \"jonswap\"\nsignificant_height = {hs}\npeak_period = {tp}\n"
         );
     }
-    text.push_str("\n[fatigue]\nsection_modulus = 1.5\n[fatigue.sn_curve]\nm = 3.0\nlog_a = 12.164\n");
+    text.push_str(
+        "\n[fatigue]\nsection_modulus = 1.5\n[fatigue.sn_curve]\nm = 3.0\nlog_a = 12.164\n",
+    );
     text
 }
 
@@ -38,14 +43,16 @@ fn full_run(c: &mut Criterion) {
     let barge = Ship::from_toml(&barge_text(), path).expect("valid");
     let mut group = c.benchmark_group("run");
     group.sample_size(10);
-    group.bench_function("box barge, 4 modes, 40 stations, 15 conditions, 4 seas", |b| {
-        b.iter(|| Assessment::new(&barge, &|_, _, _| {}).expect("runs"))
-    });
+    group.bench_function(
+        "box barge, 4 modes, 40 stations, 15 conditions, 4 seas",
+        |b| b.iter(|| Assessment::new(&barge, &|_, _, _| {}).expect("runs")),
+    );
     let a = Assessment::new(&barge, &|_, _, _| {}).expect("runs");
     group.bench_function("render every output file (box barge)", |b| {
         b.iter(|| springing::report::run::outputs(&a).expect("renders"))
     });
-    let gl_path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft.toml");
+    let gl_path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft.toml");
     let gl = Ship::from_file(&gl_path).expect("shipped file");
     group.bench_function("great-lakes-1000ft as shipped", |b| {
         b.iter(|| Assessment::new(&gl, &|_, _, _| {}).expect("runs"))

@@ -81,6 +81,10 @@ enum Command {
         /// Output directory (default reports/<ship-file-stem>/).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Also write loads_<i>.csv: bending moment and shear at every
+        /// station and frequency, by both routes (large).
+        #[arg(long)]
+        all_stations: bool,
     },
 }
 
@@ -100,7 +104,11 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<String, springing::Error> {
     match command {
-        Command::Run { file, out } => {
+        Command::Run {
+            file,
+            out,
+            all_stations,
+        } => {
             let ship = Ship::from_file(&file)?;
             let dir = out.unwrap_or_else(|| {
                 PathBuf::from("reports").join(file.file_stem().unwrap_or_default())
@@ -122,7 +130,7 @@ fn run(command: Command) -> Result<String, springing::Error> {
             for w in &a.warnings {
                 eprintln!("warning: {w}");
             }
-            let files = report::run::outputs(&a)?;
+            let files = report::run::outputs_with(&a, all_stations)?;
             report::run::write_outputs(&dir, &files).map_err(|source| springing::Error::Write {
                 file: dir.clone(),
                 source,

@@ -252,7 +252,7 @@ duration_hours = 3.0
 """)
         f.write("""
 [fatigue]
-section_modulus = 25.0        # m^3, deck at midship: I / (D - z_NA) = 152.6 / 7.75 x 1.27 (see README)
+section_modulus = 19.7        # m^3, deck at midship: I / (D - z_NA) = 152.6 / 7.75 (see ships/README.md)
 stress_concentration = 1.0
 [fatigue.sn_curve]            # DNV-RP-C203 curve D in air: log a = 12.164, m = 3, knee at 1e7, m = 5 below
 m = 3.0

@@ -650,6 +650,51 @@ pub fn summary(a: &Assessment) -> String {
     s
 }
 
+/// Bending moment and shear at every cut and frequency of condition `i`,
+/// by both routes (amplitude and phase), as CSV (`--all-stations`).
+pub fn loads_csv(a: &Assessment, i: usize) -> String {
+    let r = &a.conditions[i].response;
+    let mut s = Provenance::of(&a.ship).header();
+    let _ = writeln!(
+        s,
+        "# condition {i}: {}; per unit wave amplitude; M hogging +, N m; Q (forward part pushes aft part up +), N; phases in degrees; fs = force summation (default), md = mode displacement",
+        condition_label(r)
+    );
+    s.push_str("omega_wave_rad_s,omega_encounter_rad_s,x_m,M_fs,M_fs_phase_deg,M_md,M_md_phase_deg,Q_fs,Q_fs_phase_deg,Q_md,Q_md_phase_deg\n");
+    for f in &r.frequencies {
+        let l = &f.loads;
+        for (c, x) in a.cuts.iter().enumerate() {
+            let cols = [
+                l.moment_summation[c],
+                l.moment_modal[c],
+                l.shear_summation[c],
+                l.shear_modal[c],
+            ];
+            let _ = write!(s, "{:.6},{:.6},{:.4}", f.omega_wave, f.omega_encounter, x);
+            for v in cols {
+                let _ = write!(s, ",{:.6e},{:.2}", v.norm(), v.arg().to_degrees());
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// Every output file of the assessment, rendered in memory; with
+/// `all_stations`, also the loads at every station ([`loads_csv`]).
+pub fn outputs_with(a: &Assessment, all_stations: bool) -> Result<Vec<OutputFile>, PlotError> {
+    let mut out = outputs(a)?;
+    if all_stations {
+        for i in 0..a.conditions.len() {
+            out.push(OutputFile {
+                name: format!("loads_{i}.csv"),
+                contents: loads_csv(a, i),
+            });
+        }
+    }
+    Ok(out)
+}
+
 /// Every output file of the assessment, rendered in memory.
 pub fn outputs(a: &Assessment) -> Result<Vec<OutputFile>, PlotError> {
     let file = |name: &str, contents: String| OutputFile {
