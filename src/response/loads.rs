@@ -62,6 +62,16 @@ struct GirderPoint {
     rotation: Vec<f64>,
 }
 
+/// A point mass at its beam node with the mode values there.
+#[derive(Debug, Clone)]
+struct PointLoad {
+    x: f64,
+    mass: f64,
+    rotary_inertia: f64,
+    shape: Vec<f64>,
+    rotation: Vec<f64>,
+}
+
 /// The force-summation machinery of one ship.
 #[derive(Debug, Clone)]
 pub struct LoadSummation {
@@ -76,7 +86,7 @@ pub struct LoadSummation {
     /// M = EI(φ' + κφ̇')); zero for rigid modes.
     pub material_damping: Vec<f64>,
     girder: Vec<GirderPoint>,
-    point_masses: Vec<(f64, f64, f64, Vec<f64>, Vec<f64>)>,
+    point_masses: Vec<PointLoad>,
     generalized_mass: Vec<f64>,
 }
 
@@ -135,13 +145,13 @@ impl LoadSummation {
             .iter()
             .map(|p| {
                 let xn = nodes[modes.beam.mesh.nearest_node(p.x)];
-                (
-                    xn,
-                    p.mass,
-                    p.rotary_inertia,
-                    (0..n).map(|r| modes.deflection_at(r, xn)).collect(),
-                    (0..n).map(|r| modes.rotation_at(r, xn)).collect(),
-                )
+                PointLoad {
+                    x: xn,
+                    mass: p.mass,
+                    rotary_inertia: p.rotary_inertia,
+                    shape: (0..n).map(|r| modes.deflection_at(r, xn)).collect(),
+                    rotation: (0..n).map(|r| modes.rotation_at(r, xn)).collect(),
+                }
             })
             .collect();
         let mut s = LoadSummation {
@@ -189,11 +199,12 @@ impl LoadSummation {
                 )
             })
             .collect();
-        for (x, m, j, shape, rotation) in &self.point_masses {
-            let w: Complex64 = shape.iter().zip(eta).map(|(s, e)| s * e).sum();
-            let phi: Complex64 = rotation.iter().zip(eta).map(|(s, e)| s * e).sum();
+        for p in &self.point_masses {
+            let w: Complex64 = p.shape.iter().zip(eta).map(|(s, e)| s * e).sum();
+            let phi: Complex64 = p.rotation.iter().zip(eta).map(|(s, e)| s * e).sum();
             // A point mass at a cut belongs to the aft part (x < x_c + tiny).
-            events.push((*x - 1e-9, m * w, m * w * *x, j * phi));
+            let m = p.mass;
+            events.push((p.x - 1e-9, m * w, m * w * p.x, p.rotary_inertia * phi));
         }
         events.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut moment = Vec::with_capacity(self.cuts.len());

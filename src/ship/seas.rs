@@ -283,7 +283,7 @@ pub(super) fn fatigue(
         ok &= c.check(
             "sn_curve.knee_cycles",
             n,
-            &|v| v >= 1.0 && v <= 1e12,
+            &|v| (1.0..=1e12).contains(&v),
             "a number of cycles at the knee, 1 <= N <= 1e12",
         );
     }

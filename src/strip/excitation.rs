@@ -23,6 +23,7 @@ use num_complex::Complex64;
 /// Sectional Froude–Krylov force ρ g F(x) e^{−ik(x − x_mid) cos β} at
 /// the quadrature points, N/m per unit wave amplitude, from F at the
 /// stations `f_stations` (interpolated along the hull with PCHIP).
+#[allow(clippy::too_many_arguments)]
 pub fn froude_krylov_sectional(
     q: &HullQuadrature,
     station_x: &[f64],
