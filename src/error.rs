@@ -129,6 +129,12 @@ pub enum Error {
     /// Section stage failure.
     #[error(transparent)]
     Section(#[from] SectionError),
+    /// `springing validate`: some cases failed (the report is written).
+    #[error("{failed} validation case(s) failed; see validation.md")]
+    ValidationFailed {
+        /// Number of failed cases.
+        failed: usize,
+    },
     /// A plot could not be drawn.
     #[error(transparent)]
     Plot(#[from] crate::report::plots::PlotError),

@@ -29,5 +29,6 @@ pub mod seas;
 pub mod sections;
 pub mod ship;
 pub mod strip;
+pub mod validation;
 
 pub use error::{BeamError, Error, FieldError, InputError, SectionError};

@@ -86,6 +86,16 @@ enum Command {
         #[arg(long)]
         all_stations: bool,
     },
+    /// Runs every validation case (stored references, analytic solutions,
+    /// independent methods) and writes validation.md with SVG overlays.
+    Validate {
+        /// Output directory (default reports/validation/).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Repository root holding ships/ (default: the current directory).
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -148,6 +158,31 @@ fn run(command: Command) -> Result<String, springing::Error> {
                 dir.display(),
                 started.elapsed().as_secs_f64()
             ))
+        }
+        Command::Validate { out, root } => {
+            let dir = out.unwrap_or_else(|| PathBuf::from("reports").join("validation"));
+            eprintln!("validation: running every case (about 20 s)");
+            let v = springing::validation::run(&root)?;
+            let files = report::validation::outputs(&v)?;
+            report::run::write_outputs(&dir, &files).map_err(|source| springing::Error::Write {
+                file: dir.clone(),
+                source,
+            })?;
+            let passed = v.cases.iter().filter(|c| c.pass()).count();
+            let text = format!(
+                "{passed} of {} validation cases pass; wrote {} files to {}\n",
+                v.cases.len(),
+                files.len(),
+                dir.display()
+            );
+            if passed == v.cases.len() {
+                Ok(text)
+            } else {
+                eprint!("{text}");
+                Err(springing::Error::ValidationFailed {
+                    failed: v.cases.len() - passed,
+                })
+            }
         }
         Command::Check { file } => {
             let ship = Ship::from_file(&file)?;

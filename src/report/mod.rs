@@ -8,6 +8,7 @@ pub mod modes;
 pub mod plots;
 pub mod run;
 pub mod sections;
+pub mod validation;
 
 use crate::conventions::{CONVENTIONS, ENGINE_VERSION};
 use crate::ship::Ship;

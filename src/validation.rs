@@ -1,0 +1,437 @@
+//! The validation cases of `springing validate` (issue 6): each compares an
+//! engine result with stored reference data (under `tests/data/`, embedded
+//! at compile time, each file citing its source), an analytic solution, or
+//! an independent second method of the engine, with a stated tolerance.
+//! Pure data: the report stage ([`crate::report::validation`]) renders it;
+//! `tests/validation` runs the same cases.
+//!
+//! Cases that need data this workplace could not retrieve (published 2-D
+//! tables of semicircles and rectangles, Wigley-hull model experiments) are
+//! listed as not run, with the reason, instead of being faked.
+
+use crate::assessment::Assessment;
+use crate::beam::DryModes;
+use crate::error::Error;
+use crate::sections::coefficients::SectionSolver;
+use crate::sections::geometry::SectionShape;
+use crate::sections::lewis::LewisForm;
+use crate::sections::multipole::heave_multipole;
+use crate::sections::radiation::Frequency;
+use crate::ship::Ship;
+use std::path::Path;
+
+/// Free-free beam roots β_n L (Blevins 1979, Table 8-1).
+const BEAM_ROOTS: &str = include_str!("../tests/data/free_free_beam_roots.csv");
+/// The measured springing frequency of the Stewart J. Cort.
+const SPRINGING_MEASURED: &str = include_str!("../tests/data/springing_frequency_measured.csv");
+
+/// One compared quantity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// What is compared.
+    pub quantity: String,
+    /// Engine value.
+    pub engine: f64,
+    /// Reference value.
+    pub reference: f64,
+    /// Error measure (relative unless the case says otherwise).
+    pub error: f64,
+    /// Tolerance on `error`.
+    pub tolerance: f64,
+}
+
+impl Row {
+    /// Whether the row passes.
+    pub fn pass(&self) -> bool {
+        self.error.is_finite() && self.error <= self.tolerance
+    }
+}
+
+/// A curve of an overlay plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// Legend.
+    pub label: String,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed (used for references).
+    pub dashed: bool,
+}
+
+/// An overlay plot: engine against reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Overlay {
+    /// Title.
+    pub title: String,
+    /// x label with unit.
+    pub x_label: String,
+    /// y label with unit.
+    pub y_label: String,
+    /// Curves.
+    pub curves: Vec<Curve>,
+}
+
+/// One validation case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Short identifier (file names).
+    pub id: String,
+    /// Title.
+    pub title: String,
+    /// What is compared and how, in a sentence or two.
+    pub what: String,
+    /// Where the reference comes from.
+    pub source: String,
+    /// Why the tolerance is what it is.
+    pub tolerance_reason: String,
+    /// The comparisons.
+    pub rows: Vec<Row>,
+    /// Plots.
+    pub overlays: Vec<Overlay>,
+}
+
+impl Case {
+    /// Whether every row passes.
+    pub fn pass(&self) -> bool {
+        self.rows.iter().all(Row::pass)
+    }
+}
+
+/// A case that could not be run here, and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Missing {
+    /// Title.
+    pub title: String,
+    /// Why it is not run.
+    pub reason: String,
+}
+
+/// Every case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Validation {
+    /// Cases run.
+    pub cases: Vec<Case>,
+    /// Cases not run.
+    pub missing: Vec<Missing>,
+}
+
+fn csv_rows(text: &str) -> Vec<Vec<String>> {
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .skip(1)
+        .map(|l| l.split(',').map(|s| s.trim().to_string()).collect())
+        .collect()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Free-free uniform beam (Euler–Bernoulli limit: kGA → ∞, I_y = 0).
+fn beam_case() -> Result<Case, Error> {
+    let text = "[ship]\nname = \"uniform beam\"\nlength_pp = 100.0\nwater_density = 1000.0\n\n\
+        [structure]\nx = [0.0, 100.0]\nmass_per_length = [25000.0, 25000.0]\n\
+        rotary_inertia_per_length = [0.0, 0.0]\nbending_stiffness = [2.0e11, 2.0e11]\n\
+        shear_stiffness = [1.0e22, 1.0e22]\n\n[analysis]\nelements = 100\nflexible_modes = 5\n";
+    let ship = Ship::from_toml(text, Path::new("uniform-beam (built in)"))?;
+    let modes = DryModes::new(&ship.structure, &ship.analysis)?;
+    let scale = (2.0e11_f64 / (25000.0 * 100f64.powi(4))).sqrt();
+    let mut rows = Vec::new();
+    let mut engine = Vec::new();
+    let mut exact = Vec::new();
+    for r in csv_rows(BEAM_ROOTS) {
+        let (n, bl): (usize, f64) = (r[0].parse().unwrap_or(0), r[1].parse().unwrap_or(f64::NAN));
+        let w = bl * bl * scale;
+        let got = modes.modes[n + 1].omega;
+        rows.push(Row {
+            quantity: format!("ω of the {}-node mode, rad/s", n + 1),
+            engine: got,
+            reference: w,
+            error: rel(got, w),
+            tolerance: 1e-4,
+        });
+        engine.push(((n + 1) as f64, got));
+        exact.push(((n + 1) as f64, w));
+    }
+    Ok(Case {
+        id: "beam".into(),
+        title: "Dry modes of a free-free uniform beam".into(),
+        what: "Natural frequencies of a uniform free-free beam (L = 100 m, EI = 2e11 N m², m = 25 t/m, no shear deformation or rotary inertia), 100 Timoshenko elements, against the exact Euler–Bernoulli roots.".into(),
+        source: "Blevins, Formulas for Natural Frequency and Mode Shape (1979), Table 8-1 (tests/data/free_free_beam_roots.csv).".into(),
+        tolerance_reason: "1e-4: the element converges as h⁴; with 100 elements the discretisation error of the 6-node mode is ≈ 1e-6.".into(),
+        rows,
+        overlays: vec![Overlay {
+            title: "Free-free beam frequencies".into(),
+            x_label: "nodes of the mode (-)".into(),
+            y_label: "omega (rad/s)".into(),
+            curves: vec![
+                Curve { label: "engine".into(), points: engine, dashed: false },
+                Curve { label: "Blevins (exact)".into(), points: exact, dashed: true },
+            ],
+        }],
+    })
+}
+
+/// Close-fit sections against the multipole solver and a(∞) = ρπR²/2.
+fn section_cases() -> Result<Vec<Case>, Error> {
+    let (g, rho) = (9.81, 1000.0);
+    let solver = SectionSolver::default();
+    let mut cases = Vec::new();
+    for (id, title, beam, sigma, range, tol_b) in [
+        (
+            "semicircle",
+            "Semicircle: heave added mass and damping",
+            2.0,
+            std::f64::consts::FRAC_PI_4,
+            (0.05, 3.0, 13),
+            0.02,
+        ),
+        (
+            "lewis-box",
+            "Full Lewis form (B/T = 3.5, σ = 0.95): through the irregular frequencies",
+            3.5,
+            0.95,
+            (0.02, 12.0, 25),
+            0.01,
+        ),
+    ] {
+        let form = LewisForm::fit(beam, 1.0, sigma).ok_or_else(|| crate::InputError::Invalid {
+            file: "validation (built in)".into(),
+            errors: vec![crate::FieldError::new(
+                "lewis form",
+                sigma,
+                "a valid Lewis form",
+            )],
+        })?;
+        let shape = SectionShape::new(form.contour(64));
+        let (lo, hi, n): (f64, f64, usize) = range;
+        let mut rows = Vec::new();
+        let (mut ea, mut eb, mut ra, mut rb) = (vec![], vec![], vec![], vec![]);
+        for i in 0..n {
+            let nd: f64 = lo * (hi / lo).powf(i as f64 / (n - 1) as f64);
+            let omega = (nd * 2.0 * g / beam).sqrt();
+            let m = heave_multipole(&form, omega, g, rho, 32);
+            let c = solver.heave(&shape, Frequency::Finite(omega), g, rho)?;
+            let norm = 0.5 * rho * beam * beam / 4.0 * std::f64::consts::PI; // ρπ(B/2)²/2
+            let scale = (omega * m.added_mass).hypot(m.damping);
+            if i % 3 == 0 || i == n - 1 {
+                rows.push(Row {
+                    quantity: format!("a/(ρπ(B/2)²/2) at ω²B/2g = {nd:.3}"),
+                    engine: c.added_mass / norm,
+                    reference: m.added_mass / norm,
+                    error: rel(c.added_mass, m.added_mass),
+                    tolerance: 0.01,
+                });
+                rows.push(Row {
+                    quantity: format!("b/(ρωπ(B/2)²/2) at ω²B/2g = {nd:.3}"),
+                    engine: c.damping / (norm * omega),
+                    reference: m.damping / (norm * omega),
+                    error: (c.damping - m.damping).abs() / scale,
+                    tolerance: tol_b,
+                });
+            }
+            ea.push((nd, c.added_mass / norm));
+            ra.push((nd, m.added_mass / norm));
+            eb.push((nd, c.damping / (norm * omega)));
+            rb.push((nd, m.damping / (norm * omega)));
+        }
+        if id == "semicircle" {
+            let inf = solver.heave(&shape, Frequency::Infinite, g, rho)?;
+            let exact = 0.5 * rho * std::f64::consts::PI;
+            rows.insert(
+                0,
+                Row {
+                    quantity: "a(∞)/(ρπR²/2)".into(),
+                    engine: inf.added_mass / exact,
+                    reference: 1.0,
+                    error: rel(inf.added_mass, exact),
+                    tolerance: 0.005,
+                },
+            );
+        }
+        let overlay = |title: &str, y: &str, e: Vec<(f64, f64)>, r: Vec<(f64, f64)>| Overlay {
+            title: title.into(),
+            x_label: "omega² B/(2g) (-)".into(),
+            y_label: y.into(),
+            curves: vec![
+                Curve {
+                    label: "close-fit, lid (engine)".into(),
+                    points: e,
+                    dashed: false,
+                },
+                Curve {
+                    label: "multipoles (Ursell–Tasai)".into(),
+                    points: r,
+                    dashed: true,
+                },
+            ],
+        };
+        cases.push(Case {
+            id: id.into(),
+            title: title.into(),
+            what: format!("2-D heave added mass and damping of the engine's close-fit source method with the interior-lid irregular-frequency removal (default 32 panels, Richardson), ω²B/(2g) from {lo} to {hi}; the damping error is measured against |ωa − ib| (b itself vanishes at both ends)."),
+            source: "No published table could be retrieved in this workplace (Frank 1967, Vugts 1968, Porter's values): the reference is the engine's independent Ursell–Tasai multipole solver (src/sections/multipole.rs, 32 multipoles, converged to 1e-5), a different method on the exact conformal map; a(∞) of the semicircle is analytic.".into(),
+            tolerance_reason: "The issue's: 1 % on a, 2 % (semicircle) / 1 % on b; 0.5 % on a(∞).".into(),
+            rows,
+            overlays: vec![
+                overlay(&format!("{title}: added mass"), "a / (rho pi (B/2)^2 / 2) (-)", ea, ra),
+                overlay(&format!("{title}: damping"), "b / (rho omega pi (B/2)^2 / 2) (-)", eb, rb),
+            ],
+        });
+    }
+    Ok(cases)
+}
+
+/// The 1000-footers: wet 2-node frequency against the measured 0.33 Hz,
+/// and the two bending-moment routes.
+fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
+    let mut rows = Vec::new();
+    let mut overlays = Vec::new();
+    let mut moment_rows = Vec::new();
+    for r in csv_rows(SPRINGING_MEASURED) {
+        let stem = &r[0];
+        let measured: f64 = r[1].parse().unwrap_or(f64::NAN);
+        let tol: f64 = r[2].parse().unwrap_or(0.0);
+        let file = root.join("ships").join(format!("{stem}.toml"));
+        let mut ship = Ship::from_file(&file)?;
+        ship.sea_states.clear();
+        ship.fatigue = None;
+        // Head seas at 14 kn only (the sections are solved on the same
+        // encounter grid as the full assessment: it spans the 14 kn head
+        // sea and is capped at the same ω).
+        ship.conditions
+            .retain(|c| c.speed_knots == 14.0 && c.heading_deg == 180.0);
+        let a = Assessment::new(&ship, &|_, _, _| {})?;
+        let wet = a
+            .wet
+            .iter()
+            .find(|w| w.index == 2)
+            .map_or(f64::NAN, |w| w.frequency_hz);
+        rows.push(Row {
+            quantity: format!("2-node wet frequency, {stem}, Hz"),
+            engine: wet,
+            reference: measured,
+            error: rel(wet, measured),
+            tolerance: tol,
+        });
+        if stem != "great-lakes-1000ft" {
+            continue;
+        }
+        let resp = &a.conditions[0].response;
+        let mid = a.midship_cut;
+        let wet_omega = 2.0 * std::f64::consts::PI * wet;
+        let band: Vec<_> = resp
+            .frequencies
+            .iter()
+            .filter(|f| {
+                let lambda = 2.0 * std::f64::consts::PI * ship.gravity
+                    / (f.omega_wave * f.omega_wave)
+                    / ship.length_pp;
+                (0.5..=2.0).contains(&lambda)
+            })
+            .collect();
+        let scale = band
+            .iter()
+            .map(|f| f.loads.moment_summation[mid].norm())
+            .fold(0.0, f64::max);
+        let worst = band
+            .iter()
+            .map(|f| (f.loads.moment_modal[mid] - f.loads.moment_summation[mid]).norm() / scale)
+            .fold(0.0, f64::max);
+        moment_rows.push(Row {
+            quantity: "max |M_md − M_fs| / max |M_fs| at midship, λ/L 0.5–2".into(),
+            engine: worst,
+            reference: 0.0,
+            error: worst,
+            tolerance: 0.03,
+        });
+        if let Some(f) = resp
+            .frequencies
+            .iter()
+            .filter(|f| (f.omega_encounter - wet_omega).abs() <= 0.02 * wet_omega)
+            .max_by(|x, y| x.coordinates[2].norm().total_cmp(&y.coordinates[2].norm()))
+        {
+            let (md, fs) = (f.loads.moment_modal[mid], f.loads.moment_summation[mid]);
+            moment_rows.push(Row {
+                quantity: format!(
+                    "|M_md − M_fs| / |M_fs| at the 2-node resonance (ω_e = {:.4} rad/s)",
+                    f.omega_encounter
+                ),
+                engine: md.norm(),
+                reference: fs.norm(),
+                error: (md - fs).norm() / fs.norm(),
+                tolerance: 0.03,
+            });
+        }
+        let pts = |modal: bool| -> Vec<(f64, f64)> {
+            resp.frequencies
+                .iter()
+                .map(|f| {
+                    let m = if modal {
+                        f.loads.moment_modal[mid]
+                    } else {
+                        f.loads.moment_summation[mid]
+                    };
+                    (f.omega_encounter, m.norm() / 1e6)
+                })
+                .collect()
+        };
+        overlays.push(Overlay {
+            title: "1000-footer, 14 kn head seas: midship bending moment RAO".into(),
+            x_label: "encounter frequency omega_e (rad/s)".into(),
+            y_label: "|M| (MN m per m)".into(),
+            curves: vec![
+                Curve {
+                    label: "force summation".into(),
+                    points: pts(false),
+                    dashed: false,
+                },
+                Curve {
+                    label: "mode displacement (6 flexible modes)".into(),
+                    points: pts(true),
+                    dashed: true,
+                },
+            ],
+        });
+    }
+    Ok(vec![
+        Case {
+            id: "springing-frequency".into(),
+            title: "Springing frequency of the 1000-ft Great Lakes bulk carrier".into(),
+            what: "2-node wet natural frequency (zero speed; root of the frequency-dependent determinant) of the shipped 1000-footer models, loaded and in heavy ballast, against the measured springing frequency of the Stewart J. Cort. EI is that of the plausible midship section documented in ships/README.md, not tuned.".into(),
+            source: "../shared/seeds/001 (introduction): the Cort's springing frequency is about 0.33 Hz (tests/data/springing_frequency_measured.csv).".into(),
+            tolerance_reason: "5 % (issue 6): the models' hull, mass and stiffness are assumptions, not the ship's drawings.".into(),
+            rows,
+            overlays: Vec::new(),
+        },
+        Case {
+            id: "bending-moment-routes".into(),
+            title: "Bending moment: mode displacement against force summation (1000-footer)".into(),
+            what: "Midship vertical bending moment RAO of the loaded 1000-footer at 14 kn in head seas by the two independent routes of THEORY.md §8: the dry modal moments times the coordinates (6 flexible modes), and the net load summed from the stern.".into(),
+            source: "Second method of the engine (same solution, independent recovery of the internal forces).".into(),
+            tolerance_reason: "3 % (issue 5) with six flexible modes; over λ/L 0.5–2 relative to the largest moment of that range, at the resonance pointwise.".into(),
+            rows: moment_rows,
+            overlays,
+        },
+    ])
+}
+
+/// Runs every case; `root` is the repository root (for `ships/`).
+pub fn run(root: &Path) -> Result<Validation, Error> {
+    let mut cases = vec![beam_case()?];
+    cases.extend(section_cases()?);
+    cases.extend(great_lakes_cases(root)?);
+    Ok(Validation {
+        cases,
+        missing: vec![
+            Missing {
+                title: "Rectangles B/T = 2 and 4 against a published table".into(),
+                reason: "no published table of 2-D rectangle heave coefficients (e.g. Vugts 1968) could be retrieved in this workplace; the close-fit solver is checked on rectangles by its own convergence and irregular-frequency tests (tests/sections).".into(),
+            },
+            Missing {
+                title: "Rigid heave and pitch RAOs of the Wigley hull against model experiments".into(),
+                reason: "the experimental data (e.g. Journée 1992, Delft report 909) could not be retrieved; the Wigley hull is shipped and its RAOs are in reports/wigley/.".into(),
+            },
+        ],
+    })
+}
