@@ -306,18 +306,27 @@ fn run(command: Command) -> Result<String, springing::Error> {
                 &SectionSolver::default(),
                 &progress,
             )?;
-            let c = springing::strip::coefficients::ConditionCoefficients::new(
+            use springing::strip::coefficients::StripModel;
+            let factors = ship
+                .analysis
+                .three_d_correction
+                .then(|| StripModel::hull_factors(&modes, ship.length_pp, hull));
+            let model = StripModel::new(
                 &modes,
                 hull,
                 &sections,
-                condition,
-                grid.values(),
+                &[],
+                factors,
                 ship.length_pp,
                 ship.water_density,
                 ship.gravity,
             );
+            let c = model.condition(condition, grid.values());
             Ok(if json {
-                format!("{:#}\n", report::coefficients::json(&ship, &modes, &c))
+                format!(
+                    "{:#}\n",
+                    report::coefficients::json(&ship, &modes, &c, &model.added_mass_factors)
+                )
             } else {
                 report::coefficients::table(&ship, &modes, &c)
             })

@@ -22,7 +22,8 @@ fn complex(v: &[Complex64]) -> Value {
 }
 
 /// The JSON document of `springing coefficients --json`.
-pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients) -> Value {
+/// `factors` are the J_n applied to the added mass (1 = none).
+pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients, factors: &[f64]) -> Value {
     let f = &c.frequencies;
     let total: Vec<Value> = f
         .iter()
@@ -45,6 +46,8 @@ pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients) -> Value {
                       "damping": "kg/s", "restoring": "N/m", "excitation": "N per unit wave amplitude and modal coordinate",
                       "indexing": "[frequency][k][l] and [frequency][k]; complex values as [re, im]"},
             "modes": (0..modes.modes.len()).map(|r| mode_name(modes, r)).collect::<Vec<_>>(),
+            "added_mass_factors": factors,
+            "three_d_correction": "A_kl x sqrt(J_k J_l) for flexible k, l (Lewis 1929, Tupper Table 11.2); rigid modes and rigid-flexible couplings unscaled",
             "omega_wave": f.iter().map(|x| x.omega_wave).collect::<Vec<_>>(),
             "omega_encounter": f.iter().map(|x| x.omega_encounter).collect::<Vec<_>>(),
             "encounter_floored": f.iter().map(|x| x.encounter_floored).collect::<Vec<_>>(),

@@ -626,6 +626,14 @@ pub fn summary(a: &Assessment) -> String {
             }
         }
     }
+    let _ = writeln!(s, "\n## RAO plots\n");
+    for (i, c) in a.conditions.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "### Condition {i}: {}\n\n![RAOs, condition {i}](rao_{i}.svg)\n",
+            condition_label(&c.response)
+        );
+    }
     let _ = writeln!(s, "\n## Run\n");
     let t = &a.timings;
     let _ = writeln!(

@@ -66,14 +66,10 @@ impl<'a> ResponseModel<'a> {
         let mut cuts: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         cuts.extend([0.5 * ship.length_pp, nodes[0], nodes[nodes.len() - 1]]);
         let mut summation = LoadSummation::new(modes, &ship.structure, &cuts);
-        let factors = ship.analysis.three_d_correction.then(|| {
-            let beam = hull
-                .stations
-                .iter()
-                .map(|s| s.beam())
-                .fold(0.0_f64, f64::max);
-            StripModel::lewis_factors(modes, ship.length_pp, beam)
-        });
+        let factors = ship
+            .analysis
+            .three_d_correction
+            .then(|| StripModel::hull_factors(modes, ship.length_pp, hull));
         let strip = StripModel::new(
             modes,
             hull,

@@ -190,6 +190,17 @@ impl<'a> StripModel<'a> {
         }
     }
 
+    /// J_n of every mode of `modes` for a ship of length `length` with
+    /// `hull` (L/B with the largest waterline beam).
+    pub fn hull_factors(modes: &DryModes, length: f64, hull: &Hull) -> Vec<f64> {
+        let beam = hull
+            .stations
+            .iter()
+            .map(|s| s.beam())
+            .fold(0.0_f64, f64::max);
+        Self::lewis_factors(modes, length, beam)
+    }
+
     /// J_n of every mode of `modes` by [`three_d::JFactor`] for a ship of
     /// length `length` and largest waterline beam `beam`.
     pub fn lewis_factors(modes: &DryModes, length: f64, beam: f64) -> Vec<f64> {
