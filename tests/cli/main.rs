@@ -540,3 +540,233 @@ fn run_with_bad_input_writes_nothing() {
         assert!(!out.exists(), "output written for bad input");
     }
 }
+
+/// A complete small ship file in which every line is unique, so that each
+/// corruption below targets one field.
+const FULL: &str = r#"[ship]
+name = "corruption base"
+length_pp = 100.0
+water_density = 1000.0
+gravity = 9.81
+
+[structure]
+x = [0.0, 100.0]
+mass_per_length = [25000.0, 25000.0]
+rotary_inertia_per_length = [56250.0, 56250.0]
+bending_stiffness = [2.0e11, 2.0e11]
+shear_stiffness = [5.0e10, 5.0e10]
+
+[structure.damping]
+modal_damping_ratio = 0.01
+
+[analysis]
+elements = 40
+flexible_modes = 3
+section_frequencies = 20
+equilibrium_tolerance = 0.01
+
+[analysis.frequencies]
+min = 0.2
+max = 2.0
+count = 20
+
+[hull]
+form = "box"
+beam = 10.0
+draft = 2.5
+stations = 11
+
+[[condition]]
+speed_knots = 5.0
+heading_deg = 180.0
+
+[[sea_state]]
+name = "sea"
+spectrum = "jonswap"
+significant_height = 2.0
+peak_period = 6.0
+gamma = 3.3
+spreading_exponent = 0
+duration_hours = 3.0
+
+[fatigue]
+section_modulus = 1.5
+stress_concentration = 1.0
+[fatigue.sn_curve]
+m = 3.0
+log_a = 12.164
+knee_cycles = 1.0e7
+"#;
+
+/// At least 30 corrupted variants of a complete ship file, generated here:
+/// each must make `springing run` exit non-zero with a message naming the
+/// file and the corrupted field, without a panic and without writing any
+/// output (issue 7 acceptance).
+#[test]
+fn thirty_corrupted_files_fail_cleanly_without_output() {
+    let cases: &[(&str, &str, &str)] = &[
+        ("length_pp = 100.0", "length_pp = -100.0", "ship.length_pp"),
+        ("length_pp = 100.0", "length_pp = nan", "ship.length_pp"),
+        (
+            "length_pp = 100.0",
+            "length_pp = \"long\"",
+            "ship.length_pp",
+        ),
+        (
+            "water_density = 1000.0",
+            "water_density = 0.0",
+            "ship.water_density",
+        ),
+        ("gravity = 9.81", "gravity = -9.81", "ship.gravity"),
+        ("gravity = 9.81", "gravty = 9.81", "gravty"),
+        ("x = [0.0, 100.0]", "x = [0.0, 120.0]", "structure.x[1]"),
+        ("x = [0.0, 100.0]", "x = [100.0, 0.0]", "structure.x[1]"),
+        (
+            "mass_per_length = [25000.0, 25000.0]",
+            "mass_per_length = [-1.0, 25000.0]",
+            "structure.mass_per_length[0]",
+        ),
+        (
+            "mass_per_length = [25000.0, 25000.0]",
+            "mass_per_length = [25000.0]",
+            "structure.mass_per_length",
+        ),
+        (
+            "bending_stiffness = [2.0e11, 2.0e11]",
+            "bending_stiffness = [0.0, 2.0e11]",
+            "structure.bending_stiffness[0]",
+        ),
+        (
+            "shear_stiffness = [5.0e10, 5.0e10]",
+            "shear_stiffness = [\"a\", 5.0e10]",
+            "structure.shear_stiffness",
+        ),
+        (
+            "modal_damping_ratio = 0.01",
+            "modal_damping_ratio = 1.5",
+            "structure.damping.modal_damping_ratio",
+        ),
+        ("elements = 40", "elements = 0", "analysis.elements"),
+        (
+            "flexible_modes = 3",
+            "flexible_modes = 0",
+            "analysis.flexible_modes",
+        ),
+        (
+            "section_frequencies = 20",
+            "section_frequencies = 2",
+            "analysis.section_frequencies",
+        ),
+        (
+            "equilibrium_tolerance = 0.01",
+            "equilibrium_tolerance = 2.0",
+            "analysis.equilibrium_tolerance",
+        ),
+        ("min = 0.2", "min = -0.2", "analysis.frequencies.min"),
+        ("max = 2.0", "max = 0.1", "analysis.frequencies.max"),
+        ("count = 20", "count = 1", "analysis.frequencies.count"),
+        ("beam = 10.0", "beam = 0.0", "hull.beam"),
+        ("draft = 2.5", "draft = -2.5", "hull.draft"),
+        ("stations = 11", "stations = 1", "hull.stations"),
+        ("form = \"box\"", "form = \"cylinder\"", "hull.form"),
+        ("draft = 2.5", "draft = 3.0", "structure.mass_per_length"), // equilibrium broken
+        (
+            "speed_knots = 5.0",
+            "speed_knots = nan",
+            "condition[0].speed_knots",
+        ),
+        (
+            "heading_deg = 180.0",
+            "heading_deg = inf",
+            "condition[0].heading_deg",
+        ),
+        (
+            "significant_height = 2.0",
+            "significant_height = -1.0",
+            "sea_state[0].significant_height",
+        ),
+        (
+            "peak_period = 6.0",
+            "peak_period = 100.0",
+            "sea_state[0].peak_period",
+        ),
+        ("gamma = 3.3", "gamma = 20.0", "sea_state[0].gamma"),
+        (
+            "spectrum = \"jonswap\"",
+            "spectrum = \"foo\"",
+            "sea_state[0].spectrum",
+        ),
+        (
+            "duration_hours = 3.0",
+            "duration_hours = -1.0",
+            "sea_state[0].duration_hours",
+        ),
+        (
+            "spreading_exponent = 0",
+            "spreading_exponent = 100",
+            "sea_state[0].spreading_exponent",
+        ),
+        (
+            "section_modulus = 1.5",
+            "section_modulus = -1.5",
+            "fatigue.section_modulus",
+        ),
+        (
+            "stress_concentration = 1.0",
+            "stress_concentration = 0.0",
+            "fatigue.stress_concentration",
+        ),
+        ("m = 3.0", "m = 0.0", "fatigue.sn_curve.m"),
+        ("log_a = 12.164", "log_a = nan", "fatigue.sn_curve.log_a"),
+        (
+            "knee_cycles = 1.0e7",
+            "knee_cycles = 0.0",
+            "fatigue.sn_curve.knee_cycles",
+        ),
+        ("name = \"sea\"", "name = \"sea\"\nheight = 2.0", "height"),
+        ("[fatigue.sn_curve]", "[fatigue.sn_curves]", "sn_curves"),
+    ];
+    assert!(cases.len() >= 30);
+    // The base file itself is good.
+    let good = write_temp("full-good.toml", FULL);
+    let out = std::env::temp_dir().join(format!("springing-full-good-{}", std::process::id()));
+    let o = springing(&[
+        "run",
+        &good.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_dir_all(&out);
+    for (i, (from, to, field)) in cases.iter().enumerate() {
+        assert_eq!(
+            FULL.matches(from).count(),
+            1,
+            "case {i}: '{from}' must be unique"
+        );
+        let text = FULL.replacen(from, to, 1);
+        let path = write_temp(&format!("corrupt-{i}.toml"), &text);
+        let out =
+            std::env::temp_dir().join(format!("springing-corrupt-{}-{i}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let o = springing(&[
+            "run",
+            &path.display().to_string(),
+            "--out",
+            &out.display().to_string(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "case {i} ({to}) accepted");
+        assert!(!err.contains("panicked"), "case {i}: panic: {err}");
+        assert!(
+            err.contains(&format!("corrupt-{i}.toml")),
+            "case {i}: file not named: {err}"
+        );
+        assert!(
+            err.contains(field),
+            "case {i} ({to}): field {field} not named: {err}"
+        );
+        assert!(o.stdout.is_empty(), "case {i}: output on stdout");
+        assert!(!out.exists(), "case {i}: output written");
+    }
+}
