@@ -3,6 +3,7 @@
 mod convergence;
 mod diffraction;
 mod excitation;
+mod properties;
 mod radiation;
 mod restoring;
 mod support;
