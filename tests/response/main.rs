@@ -1,5 +1,6 @@
 //! Tests of the coupled-response stage (`src/response/`).
 
+mod convergence;
 mod edge;
 mod limits;
 mod loads;
