@@ -190,17 +190,7 @@ impl Assessment {
         ship: &Ship,
         progress: &(dyn Fn(Stage, usize, usize) + Sync),
     ) -> Result<Assessment, Error> {
-        let hull = ship
-            .hull
-            .as_ref()
-            .ok_or_else(|| crate::InputError::Invalid {
-                file: ship.file.clone(),
-                errors: vec![crate::FieldError::new(
-                    "hull",
-                    "missing",
-                    "a [hull] table (see docs/ship-format.md)",
-                )],
-            })?;
+        let hull = ship.hull_or_error()?;
         let mut timings = Timings::default();
         let mut warnings = Vec::new();
         if let Some(e) = ship.equilibrium() {

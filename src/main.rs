@@ -125,15 +125,10 @@ fn run(command: Command) -> Result<String, springing::Error> {
             });
             let progress = |stage: springing::assessment::Stage, done: usize, total: usize| {
                 let name = match stage {
-                    springing::assessment::Stage::Sections => "sections",
-                    springing::assessment::Stage::Responses => "responses",
+                    springing::assessment::Stage::Sections => "section solves",
+                    springing::assessment::Stage::Responses => "condition responses",
                 };
-                if done % 25 == 0 || done == total {
-                    eprint!("\r{name}: {done}/{total}   ");
-                    if done == total {
-                        eprintln!();
-                    }
-                }
+                report_progress(name, done, total);
             };
             let started = std::time::Instant::now();
             let a = springing::assessment::Assessment::new(&ship, &progress)?;
@@ -221,25 +216,7 @@ fn run(command: Command) -> Result<String, springing::Error> {
                 file: file.clone(),
                 errors: vec![e],
             })?;
-            let hull = ship
-                .hull
-                .as_ref()
-                .ok_or_else(|| springing::InputError::Invalid {
-                    file: file.clone(),
-                    errors: vec![springing::FieldError::new(
-                        "hull",
-                        "missing",
-                        "a [hull] table (see docs/ship-format.md)",
-                    )],
-                })?;
-            let progress = |done: usize, total: usize| {
-                if done % 50 == 0 || done == total {
-                    eprint!("\rsections: {done}/{total} section solves");
-                    if done == total {
-                        eprintln!();
-                    }
-                }
-            };
+            let hull = ship.hull_or_error()?;
             let sections = HullSections::new(
                 hull,
                 grid.values(),
@@ -261,7 +238,7 @@ fn run(command: Command) -> Result<String, springing::Error> {
             json,
         } => {
             let ship = Ship::from_file(&file)?;
-            let hull = require_hull(&ship)?;
+            let hull = ship.hull_or_error()?;
             let first = ship.conditions.first().copied();
             let speed = speed_knots.or(first.map(|c| c.speed_knots)).unwrap_or(0.0);
             let heading = heading_deg
@@ -334,24 +311,15 @@ fn run(command: Command) -> Result<String, springing::Error> {
     }
 }
 
-/// The hull of a ship, or the error naming the missing table.
-fn require_hull(ship: &Ship) -> Result<&springing::ship::Hull, springing::InputError> {
-    ship.hull
-        .as_ref()
-        .ok_or_else(|| springing::InputError::Invalid {
-            file: ship.file.clone(),
-            errors: vec![springing::FieldError::new(
-                "hull",
-                "missing",
-                "a [hull] table (see docs/ship-format.md)",
-            )],
-        })
-}
-
 /// Progress of the section solves on stderr.
 fn progress(done: usize, total: usize) {
-    if done % 50 == 0 || done == total {
-        eprint!("\rsections: {done}/{total} section solves");
+    report_progress("section solves", done, total);
+}
+
+/// A one-line progress counter on stderr (every 25th step and the last).
+fn report_progress(what: &str, done: usize, total: usize) {
+    if done % 25 == 0 || done == total {
+        eprint!("\r{what}: {done}/{total}");
         if done == total {
             eprintln!();
         }

@@ -274,29 +274,27 @@ impl ConditionResponse {
 
     /// Bending moment at cut `c` by force summation (default) or modes.
     pub fn bending_moment(&self, c: usize, summation: bool) -> Vec<Complex64> {
-        self.frequencies
-            .iter()
-            .map(|f| {
-                if summation {
-                    f.loads.moment_summation[c]
-                } else {
-                    f.loads.moment_modal[c]
-                }
-            })
-            .collect()
+        self.at_cut(c, |l| {
+            if summation {
+                &l.moment_summation
+            } else {
+                &l.moment_modal
+            }
+        })
     }
 
     /// Shear force at cut `c`.
     pub fn shear_force(&self, c: usize, summation: bool) -> Vec<Complex64> {
-        self.frequencies
-            .iter()
-            .map(|f| {
-                if summation {
-                    f.loads.shear_summation[c]
-                } else {
-                    f.loads.shear_modal[c]
-                }
-            })
-            .collect()
+        self.at_cut(c, |l| {
+            if summation {
+                &l.shear_summation
+            } else {
+                &l.shear_modal
+            }
+        })
+    }
+
+    fn at_cut(&self, c: usize, pick: impl Fn(&SectionLoads) -> &Vec<Complex64>) -> Vec<Complex64> {
+        self.frequencies.iter().map(|f| pick(&f.loads)[c]).collect()
     }
 }

@@ -226,6 +226,19 @@ impl Ship {
         })
     }
 
+    /// The hull, or the error naming the missing `[hull]` table (every
+    /// stage from the sections on needs it).
+    pub fn hull_or_error(&self) -> Result<&Hull, InputError> {
+        self.hull.as_ref().ok_or_else(|| InputError::Invalid {
+            file: self.file.clone(),
+            errors: vec![crate::error::FieldError::new(
+                "hull",
+                "missing",
+                "a [hull] table (see docs/ship-format.md)",
+            )],
+        })
+    }
+
     /// Reads and validates a ship file.
     pub fn from_file(path: &Path) -> Result<Ship, InputError> {
         let text = std::fs::read_to_string(path).map_err(|source| InputError::Read {
