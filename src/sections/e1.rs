@@ -26,21 +26,33 @@ use num_complex::Complex64;
 /// Euler–Mascheroni constant γ.
 const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
+/// Relative truncation tolerance of [`exp_e1`] (full double precision).
+pub const FULL_PRECISION: f64 = 1e-17;
+
 /// e^z E1(z), principal branch, limit from above on the negative real axis.
 pub fn exp_e1(z: Complex64) -> Complex64 {
+    exp_e1_to(z, FULL_PRECISION)
+}
+
+/// e^z E1(z) with the series, continued fraction and asymptotic expansion
+/// truncated at relative size `tolerance` (the free-surface Green function
+/// uses 1e-12: its panel integrals are accurate to ≈1e-8 anyway, and the
+/// shorter expansions save a third of the section-solve time).
+pub fn exp_e1_to(z: Complex64, tolerance: f64) -> Complex64 {
     if z.im < 0.0 {
-        return exp_e1(z.conj()).conj();
+        return exp_e1_to(z.conj(), tolerance).conj();
     }
+    let tol2 = tolerance * tolerance;
     let r = z.norm();
     if r == 0.0 {
         return Complex64::new(f64::INFINITY, 0.0);
     }
     if r >= 40.0 {
-        asymptotic(z)
+        asymptotic(z, tol2)
     } else if r < 2.0 || r + z.re <= 6.0 {
-        series(z) * z.exp()
+        series(z, tol2) * z.exp()
     } else {
-        continued_fraction(z)
+        continued_fraction(z, tol2)
     }
 }
 
@@ -49,7 +61,7 @@ pub fn e1(z: Complex64) -> Complex64 {
     exp_e1(z) * (-z).exp()
 }
 
-fn series(z: Complex64) -> Complex64 {
+fn series(z: Complex64, tol2: f64) -> Complex64 {
     // ln z with the branch from above on the cut: Im ln z = π there.
     let mut log = z.ln();
     if z.im == 0.0 && z.re < 0.0 {
@@ -62,14 +74,14 @@ fn series(z: Complex64) -> Complex64 {
         power *= -z * inv_n;
         let term = power * inv_n;
         sum += term;
-        if term.norm_sqr() <= 1e-34 * sum.norm_sqr() {
+        if term.norm_sqr() <= tol2 * sum.norm_sqr() {
             break;
         }
     }
     -EULER_GAMMA - log - sum
 }
 
-fn continued_fraction(z: Complex64) -> Complex64 {
+fn continued_fraction(z: Complex64, tol2: f64) -> Complex64 {
     // Modified Lentz for b0 + a1/(b1 + a2/(b2 + …)) with b_n = z + 2n + 1,
     // a_n = −n², giving 1/(e^z E1) = z + 1 − 1/(z + 3 − 4/(…)).
     let tiny = Complex64::new(1e-300, 0.0);
@@ -84,14 +96,14 @@ fn continued_fraction(z: Complex64) -> Complex64 {
         c = nonzero(b + a / c);
         let delta = c * d;
         f *= delta;
-        if (delta - 1.0).norm_sqr() < 1e-32 {
+        if (delta - 1.0).norm_sqr() < tol2.max(1e-32) {
             break;
         }
     }
     f.inv()
 }
 
-fn asymptotic(z: Complex64) -> Complex64 {
+fn asymptotic(z: Complex64, tol2: f64) -> Complex64 {
     let inv = z.inv();
     let mut term = inv;
     let mut sum = term;
@@ -105,7 +117,7 @@ fn asymptotic(z: Complex64) -> Complex64 {
         term = next;
         last = size;
         sum += term;
-        if size < 1e-34 * sum.norm_sqr() {
+        if size < tol2 * sum.norm_sqr() {
             break;
         }
     }
