@@ -5,7 +5,6 @@
 
 use super::coefficients::{SectionSolution, SectionSolver};
 use super::diffraction::{haskind_weights, haskind_with_weights};
-use super::geometry::SectionMesh;
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
@@ -164,7 +163,9 @@ impl HullSections {
         sin_beta: f64,
     ) -> Vec<Complex64> {
         let row = &self.solutions[self.shape_of[station]];
-        let mut cache: Vec<(&SectionMesh, Vec<f64>)> = Vec::new();
+        // Within one station the mesh is fixed by its panel counts (it is a
+        // deterministic function of the shape and the counts).
+        let mut cache: Vec<((usize, usize), Vec<f64>)> = Vec::new();
         let mut out = Vec::with_capacity(frequencies.len());
         for f in frequencies {
             let Some(s) = &row[f] else {
@@ -176,10 +177,11 @@ impl HullSections {
             let mut value = Complex64::new(0.0, 0.0);
             let single = s.coarse.is_none();
             for (mesh, potential, factor) in pairs {
-                let pos = match cache.iter().position(|(m, _)| *m == mesh) {
+                let key = (mesh.body.len(), mesh.lid.len());
+                let pos = match cache.iter().position(|(m, _)| *m == key) {
                     Some(i) => i,
                     None => {
-                        cache.push((mesh, haskind_weights(mesh, k, sin_beta)));
+                        cache.push((key, haskind_weights(mesh, k, sin_beta)));
                         cache.len() - 1
                     }
                 };

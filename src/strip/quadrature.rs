@@ -3,13 +3,13 @@
 //! (not by differencing sampled values).
 //!
 //! The integration intervals are bounded by every beam node and every
-//! breakpoint of the sectional data inside the wetted extent, with 8 points
-//! each: exact for polynomial integrands of degree ≤ 15 on each interval
-//! (the mode shapes are cubic per element, so ψ_k ψ_l × a cubic sectional
-//! distribution is integrated exactly).
+//! breakpoint of the sectional data inside the wetted extent, with 5 points
+//! each: exact for polynomial integrands of degree ≤ 9 on each interval
+//! (the mode shapes are cubic per element and the sectional data cubic
+//! between stations (PCHIP), so ψ_k ψ_l a is integrated exactly).
 
 use crate::beam::DryModes;
-use crate::quadrature::GAUSS8;
+use crate::quadrature::GAUSS5;
 use num_complex::Complex64;
 
 /// Quadrature points, weights and mode values along the hull.
@@ -55,7 +55,7 @@ impl HullQuadrature {
             if h <= 0.0 {
                 continue;
             }
-            for (t, wt) in GAUSS8 {
+            for (t, wt) in GAUSS5 {
                 let x = w[0] + t * h;
                 q.x.push(x);
                 q.weight.push(wt * h);

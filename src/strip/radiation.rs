@@ -52,16 +52,29 @@ impl GeneralizedRadiation {
         let (u, u2w2) = (speed, speed * speed / (omega * omega));
         let mut a = DMatrix::zeros(n, n);
         let mut b = DMatrix::zeros(n, n);
+        // Symmetric parts (ψψ, ψ'ψ') and the antisymmetric Δ are summed on
+        // the upper triangle and mirrored.
         for i in 0..q.x.len() {
             let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
-            let (am, dm) = (added[i], damping[i]);
+            if w == 0.0 {
+                continue;
+            }
+            let (am, dm) = (w * added[i], w * damping[i]);
             for k in 0..n {
-                for l in 0..n {
+                for l in k..n {
                     let pp = psi[k] * psi[l];
                     let delta = psi[k] * dpsi[l] - dpsi[k] * psi[l];
                     let dd = dpsi[k] * dpsi[l];
-                    a[(k, l)] += w * (pp * am + u / (omega * omega) * delta * dm + u2w2 * dd * am);
-                    b[(k, l)] += w * (pp * dm - u * delta * am + u2w2 * dd * dm);
+                    let sym_a = pp * am + u2w2 * dd * am;
+                    let sym_b = pp * dm + u2w2 * dd * dm;
+                    let anti_a = u / (omega * omega) * delta * dm;
+                    let anti_b = -u * delta * am;
+                    a[(k, l)] += sym_a + anti_a;
+                    b[(k, l)] += sym_b + anti_b;
+                    if l != k {
+                        a[(l, k)] += sym_a - anti_a;
+                        b[(l, k)] += sym_b - anti_b;
+                    }
                 }
             }
         }
