@@ -76,6 +76,19 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// A tick label: plain for magnitudes 1e-2 … 1e4 of the axis, else
+/// scientific with three significant digits.
+fn tick(v: f64, axis_magnitude: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if (1e-2..1e4).contains(&axis_magnitude) {
+        let digits = (3 - axis_magnitude.log10().floor() as i32).clamp(0, 4) as usize;
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     panel: &Panel,
@@ -96,13 +109,17 @@ fn draw_panel<DB: DrawingBackend>(
         .caption(&panel.title, ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(42)
-        .y_label_area_size(72)
+        .y_label_area_size(84)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(|e| e.to_string())?;
+    let span = |a: f64, b: f64| a.abs().max(b.abs());
+    let (xs, ys) = (span(x0, x1), span(y0, y1));
     chart
         .configure_mesh()
         .x_desc(&panel.x_label)
         .y_desc(&panel.y_label)
+        .x_label_formatter(&|v| tick(*v, xs))
+        .y_label_formatter(&|v| tick(*v, ys))
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(|e| e.to_string())?;
