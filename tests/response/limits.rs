@@ -136,3 +136,34 @@ fn following_and_quartering_seas_at_speed_stay_finite() {
         }
     }
 }
+
+/// Sign conventions (THEORY.md §1), checked where the physics is obvious:
+/// a long head-sea wave (λ = 2L, 0 kn) with its crest amidships at t = 0
+/// (the phase origin) lifts the middle of the ship more than its ends, so
+/// the midship bending moment is **hogging**, i.e. positive and nearly in
+/// phase with the wave (|phase| < 30°); the heave is in phase with the
+/// wave (|phase| < 10°).
+#[test]
+fn a_crest_amidships_hogs_the_ship() {
+    let ship = box_barge(6, 1.0);
+    let (modes, sections) = solve(&ship, 6.0, 40);
+    let hull = ship.hull.as_ref().unwrap();
+    let model = ResponseModel::new(&ship, hull, &modes, &sections);
+    let lambda = 2.0 * ship.length_pp;
+    let w0 = (2.0 * std::f64::consts::PI * ship.gravity / lambda).sqrt();
+    let f = model
+        .frequency(&Condition::from_knots_and_degrees(0.0, 180.0), w0)
+        .unwrap();
+    let mid = model.cut_near(50.0);
+    let m = f.loads.moment_summation[mid];
+    println!(
+        "λ = 2L: M = {m:.4e} (phase {:.1}°), heave {:.3}",
+        m.arg().to_degrees(),
+        f.coordinates[0]
+    );
+    assert!(
+        m.re > 0.0 && m.arg().abs() < 30f64.to_radians(),
+        "not hogging: {m}"
+    );
+    assert!(f.coordinates[0].arg().abs() < 10f64.to_radians());
+}
