@@ -15,7 +15,8 @@
 //! depth, and radiates outgoing waves: G → 2πi e^{KY} e^{−iK|X|}, i.e.
 //! Re{G e^{iωt}} travels away from the source on both sides.
 
-use super::e1::{exp_e1, exp_e1_to};
+use super::e1::exp_e1;
+use super::e1_table::exp_e1_fast;
 use num_complex::Complex64;
 
 /// Value and gradient of the source potential at a field point.
@@ -58,22 +59,19 @@ pub fn pulsating_source(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
     }
 }
 
-/// Truncation tolerance of e^w E1(w) in [`regular_part`] (see
-/// [`super::e1::exp_e1_to`]).
-pub const GREEN_TOLERANCE: f64 = 1e-12;
-
 /// The regular part R = G − ln r − ln r₂ of the source and its gradient:
 /// R = −2 Re[e^w E1(w)] − 2 ln r₂ + 2πi e^{w̄}, with ∂w/∂z = K,
 /// ∂w/∂y = iK sgn X and d/dw [e^w E1(w)] = e^w E1(w) − 1/w, whose −1/w
 /// cancels the gradient of −2 ln r₂. Logarithmically singular only as
-/// P → Q̄ (source on the free surface).
+/// P → Q̄ (source on the free surface). e^w E1(w) comes from
+/// [`exp_e1_fast`] (≈1e-12; the panel integrals are accurate to ≈1e-8).
 pub fn regular_part(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
     let x = p[0] - q[0];
     let y_image = p[1] + q[1];
     let r2_image = x * x + y_image * y_image;
     let s = x.signum() * if x == 0.0 { 0.0 } else { 1.0 };
     let w = Complex64::new(k * y_image, k * x.abs());
-    let f = exp_e1_to(w, GREEN_TOLERANCE);
+    let f = exp_e1_fast(w);
     let wave = Complex64::new(0.0, 2.0 * std::f64::consts::PI) * w.conj().exp();
     // −2 Re[(e^w E1 − 1/w) ∂w] − 2 ∂ ln r₂ = −2 Re[f ∂w] (the 1/w terms cancel).
     SourcePotential {

@@ -20,6 +20,7 @@
 pub mod coefficients;
 pub mod diffraction;
 pub mod e1;
+pub mod e1_table;
 pub mod froude_krylov;
 pub mod geometry;
 pub mod green;
