@@ -10,7 +10,7 @@
 //! ≈1e-4 at N = 32 (tests/sections).
 
 use super::geometry::{SectionMesh, SectionShape};
-use super::radiation::{Frequency, HeaveRadiation};
+use super::radiation::{Frequency, HeaveRadiation, RankineInfluence};
 use crate::error::SectionError;
 
 /// Largest fine-mesh body panel count chosen by the wave-resolution rule.
@@ -114,15 +114,44 @@ impl SectionSolver {
         gravity: f64,
         density: f64,
     ) -> Result<SectionSolution, SectionError> {
+        self.heave_solutions_cached(shape, frequency, gravity, density, None)
+    }
+
+    /// [`SectionSolver::heave_solutions`] reusing the logarithmic
+    /// influences of meshes already met for the same shape (`cache`).
+    pub fn heave_solutions_cached(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+        density: f64,
+        cache: Option<&RankineCache>,
+    ) -> Result<SectionSolution, SectionError> {
         let coarse_mesh = shape.mesh(
             self.coarse_panels(shape, frequency, gravity),
             self.coarse_lid_panels(shape, frequency, gravity),
         );
         let fine_mesh = coarse_mesh.refined();
-        let fine = HeaveRadiation::new(&fine_mesh, frequency, gravity, density)?;
+        let finite = matches!(frequency, Frequency::Finite(_));
+        let logs = |mesh: &SectionMesh| cache.filter(|_| finite).map(|c| c.get(mesh));
+        let fine_logs = logs(&fine_mesh);
+        let fine = HeaveRadiation::with_rankine(
+            &fine_mesh,
+            frequency,
+            gravity,
+            density,
+            fine_logs.as_deref(),
+        )?;
         let coarse = if self.extrapolate {
+            let coarse_logs = logs(&coarse_mesh);
             Some((
-                HeaveRadiation::new(&coarse_mesh, frequency, gravity, density)?,
+                HeaveRadiation::with_rankine(
+                    &coarse_mesh,
+                    frequency,
+                    gravity,
+                    density,
+                    coarse_logs.as_deref(),
+                )?,
                 coarse_mesh,
             ))
         } else {
@@ -132,6 +161,40 @@ impl SectionSolver {
             fine: (fine, fine_mesh),
             coarse,
         })
+    }
+}
+
+/// The logarithmic influence matrices of the meshes of one section shape,
+/// shared by every frequency (and thread) that uses the same mesh. A mesh
+/// of a given shape is fixed by its body and lid panel counts.
+#[derive(Debug, Default)]
+pub struct RankineCache {
+    entries: std::sync::Mutex<Vec<((usize, usize), std::sync::Arc<RankineInfluence>)>>,
+}
+
+impl RankineCache {
+    fn lock(
+        &self,
+    ) -> std::sync::MutexGuard<'_, Vec<((usize, usize), std::sync::Arc<RankineInfluence>)>> {
+        // A poisoned lock only means another thread panicked mid-insert of
+        // a complete entry; the list itself is always consistent.
+        self.entries.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The influences of `mesh`, computed on first request.
+    pub fn get(&self, mesh: &SectionMesh) -> std::sync::Arc<RankineInfluence> {
+        let key = (mesh.body.len(), mesh.lid.len());
+        if let Some((_, r)) = self.lock().iter().find(|(k, _)| *k == key) {
+            return r.clone();
+        }
+        // Computed outside the lock; a concurrent duplicate is identical.
+        let r = std::sync::Arc::new(RankineInfluence::new(mesh));
+        let mut entries = self.lock();
+        if let Some((_, existing)) = entries.iter().find(|(k, _)| *k == key) {
+            return existing.clone();
+        }
+        entries.push((key, r.clone()));
+        r
     }
 }
 

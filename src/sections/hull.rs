@@ -3,7 +3,7 @@
 //! (rayon); results do not depend on the thread count (each pair is
 //! computed by the same sequential code).
 
-use super::coefficients::{SectionSolution, SectionSolver};
+use super::coefficients::{RankineCache, SectionSolution, SectionSolver};
 use super::diffraction::{haskind_weights, haskind_with_weights};
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
@@ -76,6 +76,8 @@ impl HullSections {
             .collect();
         let nf = omega.len() + 1;
         let total = unique.len() * nf;
+        // One cache of logarithmic influences per distinct shape.
+        let caches: Vec<RankineCache> = unique.iter().map(|_| RankineCache::default()).collect();
         let done = std::sync::atomic::AtomicUsize::new(0);
         let results: Vec<Result<Option<SectionSolution>, SectionError>> = (0..total)
             .into_par_iter()
@@ -92,7 +94,13 @@ impl HullSections {
                         Frequency::Infinite
                     };
                     solver
-                        .heave_solutions(&shape, frequency, gravity, density)
+                        .heave_solutions_cached(
+                            &shape,
+                            frequency,
+                            gravity,
+                            density,
+                            Some(&caches[s]),
+                        )
                         .map(Some)
                 };
                 let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;

@@ -80,9 +80,25 @@ impl HeaveRadiation {
         gravity: f64,
         density: f64,
     ) -> Result<HeaveRadiation, SectionError> {
-        let solution = SymmetricSolution::new(mesh, frequency, gravity, |p| {
-            Complex64::new(p.normal()[1], 0.0)
-        })?;
+        Self::with_rankine(mesh, frequency, gravity, density, None)
+    }
+
+    /// The same, with the frequency-independent logarithmic influences of
+    /// `mesh` already computed (`rankine`, finite frequency only).
+    pub fn with_rankine(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        gravity: f64,
+        density: f64,
+        rankine: Option<&RankineInfluence>,
+    ) -> Result<HeaveRadiation, SectionError> {
+        let solution = SymmetricSolution::with_rankine(
+            mesh,
+            frequency,
+            gravity,
+            |p| Complex64::new(p.normal()[1], 0.0),
+            rankine,
+        )?;
         let k = solution.wavenumber;
         let force: Complex64 = mesh
             .body
@@ -130,6 +146,18 @@ impl SymmetricSolution {
         gravity: f64,
         normal_velocity: impl Fn(&Panel) -> Complex64,
     ) -> Result<SymmetricSolution, SectionError> {
+        Self::with_rankine(mesh, frequency, gravity, normal_velocity, None)
+    }
+
+    /// The same, reusing the logarithmic influences `rankine` of `mesh`
+    /// (ignored at infinite frequency, where the image sign differs).
+    pub fn with_rankine(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        gravity: f64,
+        normal_velocity: impl Fn(&Panel) -> Complex64,
+        rankine: Option<&RankineInfluence>,
+    ) -> Result<SymmetricSolution, SectionError> {
         let k = match frequency {
             Frequency::Finite(omega) => Some(omega * omega / gravity),
             Frequency::Infinite => None,
@@ -149,7 +177,17 @@ impl SymmetricSolution {
                 rhs[i] = normal_velocity(collocation);
             }
             for (j, source) in sources.iter().enumerate() {
-                let inf = influence(k, p, source, i == j);
+                let inf = match (k, rankine.filter(|r| r.entries.len() == n * n)) {
+                    (Some(k), Some(r)) => {
+                        let [value, d_dy, d_dz] = r.entries[i * n + j];
+                        let mut inf = wave_influence(k, p, source);
+                        inf.value += value;
+                        inf.d_dy += d_dy;
+                        inf.d_dz += d_dz;
+                        inf
+                    }
+                    _ => influence(k, p, source, i == j),
+                };
                 if on_body {
                     matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
                     potential[(i, j)] = inf.value;
@@ -225,32 +263,82 @@ struct Influence {
 }
 
 fn influence(k: Option<f64>, p: [f64; 2], source: &Panel, own: bool) -> Influence {
-    let mut out = Influence {
-        value: Complex64::new(0.0, 0.0),
-        d_dy: Complex64::new(0.0, 0.0),
-        d_dz: Complex64::new(0.0, 0.0),
+    let [value, d_dy, d_dz] = log_influence(k.is_some(), p, source, own);
+    let mut out = match k {
+        Some(k) => wave_influence(k, p, source),
+        None => Influence {
+            value: Complex64::new(0.0, 0.0),
+            d_dy: Complex64::new(0.0, 0.0),
+            d_dz: Complex64::new(0.0, 0.0),
+        },
     };
+    out.value += value;
+    out.d_dy += d_dy;
+    out.d_dz += d_dz;
+    out
+}
+
+/// ∫ (ln r ± ln r₂) over a source panel and its centreplane mirror, in
+/// closed form: + at finite frequency, − at infinite (value, ∂/∂y, ∂/∂z).
+fn log_influence(finite: bool, p: [f64; 2], source: &Panel, own: bool) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    let sign = if finite { 1.0 } else { -1.0 };
     for (half, is_self) in [(*source, own), (source.mirrored_in_centreplane(), false)] {
         let image = half.mirrored_in_free_surface();
         let direct = half.log_integral(p, is_self);
         // A lid panel is its own image.
         let reflected = image.log_integral(p, is_self && image == half);
-        // ln r + ln r₂ at finite frequency, ln r − ln r₂ at infinite.
-        let sign = if k.is_some() { 1.0 } else { -1.0 };
-        out.value += direct.value + sign * reflected.value;
-        out.d_dy += direct.d_dy + sign * reflected.d_dy;
-        out.d_dz += direct.d_dz + sign * reflected.d_dz;
-        if let Some(k) = k {
-            let l = half.length();
-            for &(t, wt) in gauss_rule(k, p, &half) {
-                let r = regular_part(k, p, half.point(t));
-                out.value += wt * l * r.value;
-                out.d_dy += wt * l * r.d_dy;
-                out.d_dz += wt * l * r.d_dz;
-            }
+        out[0] += direct.value + sign * reflected.value;
+        out[1] += direct.d_dy + sign * reflected.d_dy;
+        out[2] += direct.d_dz + sign * reflected.d_dz;
+    }
+    out
+}
+
+/// ∫ R over a source panel and its mirror by Gauss quadrature (the
+/// frequency-dependent part).
+fn wave_influence(k: f64, p: [f64; 2], source: &Panel) -> Influence {
+    let mut out = Influence {
+        value: Complex64::new(0.0, 0.0),
+        d_dy: Complex64::new(0.0, 0.0),
+        d_dz: Complex64::new(0.0, 0.0),
+    };
+    for half in [*source, source.mirrored_in_centreplane()] {
+        let l = half.length();
+        for &(t, wt) in gauss_rule(k, p, &half) {
+            let r = regular_part(k, p, half.point(t));
+            out.value += wt * l * r.value;
+            out.d_dy += wt * l * r.d_dy;
+            out.d_dz += wt * l * r.d_dz;
         }
     }
     out
+}
+
+/// The frequency-independent part of the finite-frequency influence
+/// matrix of one mesh, ∫ (ln r + ln r₂) over every source panel (body,
+/// then lid) and its mirror seen from every collocation point: computed
+/// once per mesh and reused at every frequency that uses the same mesh
+/// (a quarter to a third of a solve).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RankineInfluence {
+    /// Row-major (collocation i, source j): value, ∂/∂y, ∂/∂z.
+    entries: Vec<[f64; 3]>,
+}
+
+impl RankineInfluence {
+    /// The logarithmic influences of `mesh` (body and lid panels).
+    pub fn new(mesh: &SectionMesh) -> RankineInfluence {
+        let sources: Vec<&Panel> = mesh.body.iter().chain(mesh.lid.iter()).collect();
+        let mut entries = Vec::with_capacity(sources.len() * sources.len());
+        for (i, c) in sources.iter().enumerate() {
+            let p = c.midpoint();
+            for (j, s) in sources.iter().enumerate() {
+                entries.push(log_influence(true, p, s, i == j));
+            }
+        }
+        RankineInfluence { entries }
+    }
 }
 
 /// Gauss rule for the regular part over `panel` seen from `p`: R is
