@@ -169,8 +169,11 @@ impl SectionSolver {
 /// of a given shape is fixed by its body and lid panel counts.
 #[derive(Debug, Default)]
 pub struct RankineCache {
-    entries: std::sync::Mutex<Vec<((usize, usize), std::sync::Arc<RankineInfluence>)>>,
+    entries: std::sync::Mutex<Vec<CacheEntry>>,
 }
+
+/// (body panels, lid panels) and the influences of that mesh.
+type CacheEntry = ((usize, usize), std::sync::Arc<RankineInfluence>);
 
 impl RankineCache {
     fn lock(
