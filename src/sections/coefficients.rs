@@ -176,9 +176,7 @@ pub struct RankineCache {
 type CacheEntry = ((usize, usize), std::sync::Arc<RankineInfluence>);
 
 impl RankineCache {
-    fn lock(
-        &self,
-    ) -> std::sync::MutexGuard<'_, Vec<((usize, usize), std::sync::Arc<RankineInfluence>)>> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<CacheEntry>> {
         // A poisoned lock only means another thread panicked mid-insert of
         // a complete entry; the list itself is always consistent.
         self.entries.lock().unwrap_or_else(|e| e.into_inner())
