@@ -8,14 +8,14 @@
 //! g(w₀ + d) = Σ_n c_n dⁿ,   c₀ = g(w₀),   c_n = (c_{n−1} + (−1/w₀)ⁿ) / n
 //! ```
 //!
-//! On a square grid of spacing h = 0.25 covering the quadrant
-//! Re z ≤ 0 ≤ Im z up to |z| = [`TABLE_EXTENT`] (where the Green function
-//! needs it), |d| ≤ h/√2 = 0.18 and |w₀| ≥ 2.8 for |z| ≥ [`TABLE_MIN`],
-//! so |d/w₀| ≤ 0.063 and ten terms reach 1e-12. Elsewhere (small |z|, large
+//! On a square grid of spacing h = 0.125 covering the quadrant
+//! Re z ≤ 0 ≤ Im z up to |Re z|, Im z = [`TABLE_EXTENT`] (where the Green
+//! function needs it), |d| ≤ h/√2 = 0.088 and |w₀| ≥ 1.41 for
+//! |z| ≥ [`TABLE_MIN`], so |d/w₀| ≤ 0.063 and about eight terms reach 1e-12. Elsewhere (small |z|, large
 //! |z|, Re z > 0) the series/continued-fraction/asymptotic evaluation of
 //! [`super::e1`] is used, truncated at 1e-12.
 //!
-//! The grid (37 000 values, 0.6 MB, built in ≈ 10 ms) is an immutable
+//! The grid (148 000 values, 2.4 MB, built in ≈ 40 ms) is an immutable
 //! memo of a pure function, built once on first use ([`std::sync::OnceLock`]);
 //! results do not depend on which thread builds it. A test checks the
 //! expansion against [`super::e1::exp_e1`] over the whole quadrant.
@@ -25,11 +25,11 @@ use num_complex::Complex64;
 use std::sync::OnceLock;
 
 /// Grid spacing.
-const SPACING: f64 = 0.25;
+const SPACING: f64 = 0.125;
 /// Largest |Re z|, Im z covered by the grid.
 pub const TABLE_EXTENT: f64 = 48.0;
 /// Smallest |z| evaluated from the grid.
-pub const TABLE_MIN: f64 = 3.0;
+pub const TABLE_MIN: f64 = 1.5;
 /// Truncation tolerance of the expansions.
 const TOLERANCE: f64 = 1e-12;
 
@@ -46,7 +46,7 @@ impl Table {
         for j in 0..nodes {
             for i in 0..nodes {
                 let w = Complex64::new(-(j as f64) * SPACING, i as f64 * SPACING);
-                values.push(if w.norm() < 2.0 {
+                values.push(if w.norm() < 1.0 {
                     Complex64::new(0.0, 0.0) // never used
                 } else {
                     exp_e1_to(w, 1e-16)
@@ -68,8 +68,11 @@ pub fn exp_e1_fast(z: Complex64) -> Complex64 {
     if z.im < 0.0 {
         return exp_e1_fast(z.conj()).conj();
     }
-    let r = z.norm();
-    if z.re > 0.0 || r < TABLE_MIN || -z.re > TABLE_EXTENT || z.im > TABLE_EXTENT {
+    if z.re > 0.0
+        || z.norm_sqr() < TABLE_MIN * TABLE_MIN
+        || -z.re > TABLE_EXTENT
+        || z.im > TABLE_EXTENT
+    {
         return exp_e1_to(z, TOLERANCE);
     }
     let t = table();
