@@ -39,6 +39,9 @@ fn section(c: &mut Criterion) {
     c.bench_function("exp_e1", |b| {
         b.iter(|| exp_e1(black_box(Complex64::new(-5.0, 8.0))))
     });
+    c.bench_function("exp_e1_fast", |b| {
+        b.iter(|| springing::sections::e1_table::exp_e1_fast(black_box(Complex64::new(-5.0, 8.0))))
+    });
 }
 
 /// Whole hull: 40 distinct Wigley stations × 20 frequencies (plus ω = ∞),
