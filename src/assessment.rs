@@ -95,6 +95,9 @@ pub struct SeaStateResult {
     pub springing_variance_fraction: f64,
     /// RMS bending moment at every cut, N m.
     pub bending_moment_rms_along_hull: Vec<f64>,
+    /// The midship bending-moment response (pseudo-)spectrum over ω₀, one
+    /// component per wave direction (weights included), (N m)² s/rad.
+    pub bending_moment_midship_spectrum: ResponseSpectrum,
     /// Heave (ξ₀) statistics, m.
     pub heave: Statistics,
     /// Vertical acceleration at the bow, m/s².
@@ -420,6 +423,7 @@ impl Assessment {
                     bending_moment_midship: vbm.statistics(sea.duration),
                     springing_variance_fraction: springing,
                     bending_moment_rms_along_hull: rms_along,
+                    bending_moment_midship_spectrum: vbm.clone(),
                     heave: part(&|j| tf[j].0.clone()).statistics(sea.duration),
                     bow_acceleration: part(&|j| tf[j].1.clone()).statistics(sea.duration),
                     wave_coverage: wave_m0 / (sea.significant_height.powi(2) / 16.0),

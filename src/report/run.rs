@@ -116,6 +116,7 @@ pub fn results_json(a: &Assessment) -> Value {
                         "bending_moment_midship_statistics": s.bending_moment_midship,
                         "springing_variance_fraction": s.springing_variance_fraction,
                         "bending_moment_rms_along_hull": s.bending_moment_rms_along_hull,
+                        "bending_moment_midship_spectrum": s.bending_moment_midship_spectrum,
                         "heave": s.heave,
                         "bow_acceleration": s.bow_acceleration,
                         "wave_variance_coverage": s.wave_coverage,
@@ -175,7 +176,8 @@ pub fn results_json(a: &Assessment) -> Value {
                 "shear_force": "N per m wave amplitude (forward part pushes aft part up: +)",
                 "displacement": "m/m", "acceleration": "m/s2 per m",
                 "statistics": "SI of the quantity; m0 in (unit)^2, periods in s",
-                "fatigue_damage_per_hour": "Miner damage per hour"
+                "fatigue_damage_per_hour": "Miner damage per hour",
+                "bending_moment_midship_spectrum": "per direction: omega_wave (rad/s), encounter |omega_e| (rad/s), density (N m)^2 s/rad over omega_0 (pseudo-spectrum, direction weight included)"
             },
             "bending_moment_route": "force summation (mode displacement reported as *_mode_displacement)",
             "cuts_x": a.cuts,

@@ -17,7 +17,7 @@
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
 /// One wave direction of a response (pseudo-)spectrum.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DirectionalSpectrum {
     /// ω₀, rad/s, increasing.
     pub omega_wave: Vec<f64>,
@@ -28,7 +28,7 @@ pub struct DirectionalSpectrum {
 }
 
 /// A response (pseudo-)spectrum: one component per wave direction.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ResponseSpectrum {
     /// The directions.
     pub directions: Vec<DirectionalSpectrum>,
