@@ -331,6 +331,21 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         .hull
         .as_ref()
         .and_then(|h| super::hull::validate(h, s.length_pp, &mut p.0));
+    // The hull must lie on the girder: wetted stations outside the
+    // structure would carry loads that no beam element receives.
+    if let (Some(h), true) = (&hull, x_ok) {
+        for (i, station) in h.stations.iter().enumerate() {
+            if station.area() > 0.0 && (station.x < x0 - tol || station.x > x1 + tol) {
+                p.push(
+                    format!("hull.station[{i}].x"),
+                    station.x,
+                    &format!(
+                        "a wetted station on the hull girder, inside the structure stations [{x0}, {x1}] m"
+                    ),
+                );
+            }
+        }
+    }
 
     let frequencies = raw.analysis.frequencies.as_ref().and_then(|f| {
         FrequencyGrid::new(

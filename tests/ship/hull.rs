@@ -244,3 +244,35 @@ fn conditions_and_frequency_grid_are_validated() {
     .expect("valid");
     assert_eq!(ok.analysis.frequencies.expect("grid").values().len(), 30);
 }
+
+/// Wetted stations outside the structure are an error naming the station
+/// (their loads would reach no beam element).
+#[test]
+fn the_hull_must_lie_on_the_girder() {
+    let text = r#"
+[ship]
+name = "short girder"
+length_pp = 100.0
+water_density = 1000.0
+
+[structure]
+x = [10.0, 100.0]
+mass_per_length = [25000.0, 25000.0]
+rotary_inertia_per_length = [1e5, 1e5]
+bending_stiffness = [2e11, 2e11]
+shear_stiffness = [5e10, 5e10]
+
+[analysis]
+equilibrium_tolerance = 0.5
+
+[hull]
+form = "box"
+beam = 10.0
+draft = 2.5
+stations = 11
+"#;
+    let msg = springing::ship::Ship::from_toml(text, std::path::Path::new("girder.toml"))
+        .expect_err("hull off the girder")
+        .to_string();
+    assert!(msg.contains("hull.station[0].x") && msg.contains("[10, 100]"), "{msg}");
+}
