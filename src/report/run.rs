@@ -553,14 +553,19 @@ pub fn summary(a: &Assessment) -> String {
         "\n![mode shapes](modes.svg)\n\n![sections](sections.svg)\n"
     );
     let _ = writeln!(s, "## Peak 2-node response per condition\n");
-    let _ = writeln!(s, "Largest |xi_2| near the springing resonance (|omega_e| within ±20 % of the 2-node wet frequency) and over all frequencies (usually the quasi-static wave-frequency response).\n");
-    let _ = writeln!(s, "| # | condition | resonant peak |xi_2| (m/m) | at omega_e (rad/s) | at omega_0 (rad/s) | lambda/L | overall peak |xi_2| | at omega_e | frequencies (refined) | outputs |\n|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "Largest 2-node coordinate amplitude ξ₂ (m per m wave amplitude; ψ₂ = 1 at the bow) near the springing resonance (encounter frequency within ±20 % of the 2-node wet frequency) and over all frequencies (usually the quasi-static wave-frequency response). \"not reached\": no wave frequency of the grid meets the resonance in that condition (e.g. following seas at speed).\n");
+    let _ = writeln!(s, "| # | condition | resonant peak ξ₂ (m/m) | at ω_e (rad/s) | at ω₀ (rad/s) | λ/L | overall peak ξ₂ (m/m) | at ω_e (rad/s) | frequencies (refined) | outputs |\n|---|---|---|---|---|---|---|---|---|---|");
     let wet2 = a.wet.iter().find(|w| w.index == 2).map(|w| w.omega);
     for (i, c) in a.conditions.iter().enumerate() {
         let r = &c.response;
-        let (pk, we, w0) =
-            wet2.and_then(|w| two_node_peak(r, Some(w)))
-                .unwrap_or((0.0, f64::NAN, f64::NAN));
+        let resonant = match wet2.and_then(|w| two_node_peak(r, Some(w))) {
+            Some((pk, we, w0)) => format!(
+                "{} | {we:.4} | {w0:.4} | {:.3}",
+                sci(pk),
+                wavelength_ratio(w0, ship.gravity, ship.length_pp)
+            ),
+            None => "not reached | — | — | —".to_string(),
+        };
         let (gk, gwe, _) = two_node_peak(r, None).unwrap_or((0.0, f64::NAN, f64::NAN));
         let mut links = format!("[RAO plot](rao_{i}.svg), [RAO table](rao_{i}.csv)");
         if !ship.sea_states.is_empty() {
@@ -571,12 +576,8 @@ pub fn summary(a: &Assessment) -> String {
         }
         let _ = writeln!(
             s,
-            "| {i} | {} | {} | {:.4} | {:.4} | {:.3} | {} | {:.4} | {} ({}) | {links} |",
+            "| {i} | {} | {resonant} | {} | {:.4} | {} ({}) | {links} |",
             condition_label(r),
-            sci(pk),
-            we,
-            w0,
-            wavelength_ratio(w0, ship.gravity, ship.length_pp),
             sci(gk),
             gwe,
             r.frequencies.len(),

@@ -274,5 +274,8 @@ stations = 11
     let msg = springing::ship::Ship::from_toml(text, std::path::Path::new("girder.toml"))
         .expect_err("hull off the girder")
         .to_string();
-    assert!(msg.contains("hull.station[0].x") && msg.contains("[10, 100]"), "{msg}");
+    assert!(
+        msg.contains("hull.station[0].x") && msg.contains("[10, 100]"),
+        "{msg}"
+    );
 }
