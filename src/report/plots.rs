@@ -79,7 +79,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 /// A tick label: plain for magnitudes 1e-2 … 1e4 of the axis, else
 /// scientific with three significant digits.
 fn tick(v: f64, axis_magnitude: f64) -> String {
-    if v == 0.0 {
+    if v.abs() <= 1e-9 * axis_magnitude {
         "0".into()
     } else if (1e-2..1e4).contains(&axis_magnitude) {
         let digits = (3 - axis_magnitude.log10().floor() as i32).clamp(0, 4) as usize;
