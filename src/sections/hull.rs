@@ -159,6 +159,12 @@ impl HullSections {
         })
     }
 
+    /// The distinct section (index into the solved shapes) of `station`:
+    /// stations with the same contour share their solutions.
+    pub fn shape_of(&self, station: usize) -> usize {
+        self.shape_of[station]
+    }
+
     /// [`HullSections::haskind`] at the grid frequencies `frequencies` of one
     /// station, computing the panel weights once per distinct mesh (meshes
     /// coincide across neighbouring frequencies except where the

@@ -59,13 +59,24 @@ pub fn sectional_diffraction(
     let window = &grid[lo..hi];
     let xs: Vec<f64> = sections.stations.iter().map(|s| s.x).collect();
     let (mut re, mut im) = (Vec::with_capacity(xs.len()), Vec::with_capacity(xs.len()));
+    // Stations sharing a contour (a parallel middle body) share I.
+    let mut by_shape: Vec<(usize, f64, f64)> = Vec::new();
+    let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
     for s in 0..xs.len() {
-        let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
-        let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
-        let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
-        re.push(r.at(w_abs));
-        let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
-        im.push(sign * i.at(w_abs));
+        let shape = sections.shape_of(s);
+        let (r, i) = match by_shape.iter().find(|(k, _, _)| *k == shape) {
+            Some(&(_, r, i)) => (r, i),
+            None => {
+                let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
+                let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
+                let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
+                let (r, i) = (r.at(w_abs), sign * i.at(w_abs));
+                by_shape.push((shape, r, i));
+                (r, i)
+            }
+        };
+        re.push(r);
+        im.push(i);
     }
     let (re, im) = (Pchip::new(xs.clone(), re), Pchip::new(xs, im));
     let factor = density * gravity * e.omega_encounter / e.omega_wave;
