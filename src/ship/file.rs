@@ -251,7 +251,7 @@ pub struct AnalysisTable {
     /// (default true).
     pub three_d_correction: Option<bool>,
     /// Number of encounter frequencies on which the sections are solved
-    /// (default 48).
+    /// (default 32).
     pub section_frequencies: Option<usize>,
     /// Refine the frequency grid around the wet resonances (default true).
     pub refine_resonances: Option<bool>,

@@ -34,7 +34,7 @@ pub const DEFAULT_GRAVITY: f64 = 9.81;
 /// Default equilibrium tolerance (fraction).
 pub const DEFAULT_EQUILIBRIUM_TOLERANCE: f64 = 0.01;
 /// Default number of encounter frequencies of the section solves.
-pub const DEFAULT_SECTION_FREQUENCIES: usize = 48;
+pub const DEFAULT_SECTION_FREQUENCIES: usize = 32;
 
 /// A validated ship (SI units throughout, x from the AP).
 #[derive(Debug, Clone)]

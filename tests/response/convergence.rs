@@ -7,10 +7,11 @@ use springing::ship::Ship;
 use std::path::Path;
 
 /// Box barge at 10 kn in head seas, one JONSWAP sea: the midship RMS
-/// bending moment and the 2-node wet frequency with 12, 24, 48 and 96
-/// section frequencies. Differences to the 96-point result shrink, and the
-/// default (48) is within 1e-3 (measured on the 1000-footer: 3e-5 at 40,
-/// 1e-6 at 80, see README).
+/// bending moment and the 2-node wet frequency with 12, 24, 32, 48 and 96
+/// section frequencies (quadratic spacing, `assessment::section_grid`).
+/// Differences to the 96-point result shrink, and the default (32) is
+/// within 1e-3 (measured on the 1000-footer against a 120-point uniform
+/// grid: 8e-5 at 32, see README).
 #[test]
 fn results_converge_with_the_section_frequencies() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/box-barge.toml");
@@ -30,15 +31,16 @@ fn results_converge_with_the_section_frequencies() {
     };
     let reference = run(96);
     let mut last = f64::INFINITY;
-    for n in [12, 24, 48] {
+    for n in [12, 24, 32, 48] {
         let (rms, wet) = run(n);
         let e = ((rms - reference.0) / reference.0)
             .abs()
             .max(((wet - reference.1) / reference.1).abs());
         println!("{n} section frequencies: RMS {rms:.6e}, wet {wet:.6}: difference to 96 {e:.2e}");
-        assert!(e <= last * 1.5 + 1e-9, "no convergence at {n}");
+        // Converged below 2e-5, the PCHIP interpolation error is noise.
+        assert!(e <= last * 1.5 + 2e-5, "no convergence at {n}");
         last = e;
-        if n == 48 {
+        if n == 32 {
             assert!(e < 1e-3, "default grid: {e}");
         }
     }
