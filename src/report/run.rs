@@ -458,6 +458,17 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     )
 }
 
+/// A fraction as a signed percentage with three decimals; values that
+/// round to zero print as 0.000 (no "−0.000").
+fn percent(fraction: f64) -> String {
+    let v = 100.0 * fraction;
+    if v.abs() < 5e-4 {
+        "0.000".into()
+    } else {
+        format!("{v:+.3}")
+    }
+}
+
 fn sci(v: f64) -> String {
     if v == 0.0 {
         "0".into()
@@ -501,9 +512,9 @@ pub fn summary(a: &Assessment) -> String {
     if let Some(e) = ship.equilibrium() {
         let _ = writeln!(
             s,
-            "| equilibrium | mass − displacement {:+.3} %, x_G − x_B {:+.3} % of L_pp |",
-            100.0 * e.mass_imbalance,
-            100.0 * e.trim_imbalance
+            "| equilibrium | mass − displacement {} %, x_G − x_B {} % of L_pp |",
+            percent(e.mass_imbalance),
+            percent(e.trim_imbalance)
         );
     }
     let _ = writeln!(
