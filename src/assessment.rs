@@ -159,21 +159,27 @@ pub struct Assessment {
     pub warnings: Vec<String>,
 }
 
+/// Heave, bow acceleration and the bending moment at every cut of one
+/// direction's response, per frequency.
+type Transfer = (Vec<Complex64>, Vec<Complex64>, Vec<Vec<Complex64>>);
+
+/// m₀ of `wave` between `lo` and `hi` (trapezoidal rule, 4000 intervals).
+fn wave_variance(wave: &WaveSpectrum, lo: f64, hi: f64) -> f64 {
+    let n = 4000;
+    let h = (hi - lo) / n as f64;
+    (0..n)
+        .map(|i| {
+            let (a, b) = (lo + i as f64 * h, lo + (i + 1) as f64 * h);
+            0.5 * h * (wave.density(a) + wave.density(b))
+        })
+        .sum()
+}
+
 /// Transfer functions needed from one direction's response.
-fn transfer(
-    response: &ConditionResponse,
-    modes: &DryModes,
-    cuts: &[usize],
-) -> (Vec<Complex64>, Vec<Complex64>, Vec<Vec<Complex64>>) {
+fn transfer(response: &ConditionResponse, modes: &DryModes, cuts: &[usize]) -> Transfer {
     let bow = modes.x()[modes.x().len() - 1];
     let heave = response.coordinate(0);
-    let we = response.omega_encounter();
-    let accel = response
-        .displacement_at(modes, bow, false)
-        .into_iter()
-        .zip(&we)
-        .map(|(w, e)| -e * e * w)
-        .collect();
+    let accel = response.acceleration_at(modes, bow);
     let moments = cuts
         .iter()
         .map(|&c| response.bending_moment(c, true))
@@ -351,31 +357,44 @@ impl Assessment {
             f64::INFINITY,
         );
         let (wmin, wmax) = (base[0], base[base.len() - 1]);
+        // Transfer functions of every solved direction, and the share of
+        // each sea state's variance inside the wave-frequency grid: both
+        // independent of the condition and sea state that use them.
+        let transfers: Vec<Transfer> = responses
+            .iter()
+            .map(|r| transfer(r, &modes, &cut_list))
+            .collect();
+        let coverage: Vec<f64> = ship
+            .sea_states
+            .iter()
+            .map(|sea| {
+                wave_variance(&WaveSpectrum::new(sea), wmin, wmax)
+                    / (sea.significant_height.powi(2) / 16.0)
+            })
+            .collect();
         let mut results = Vec::with_capacity(conditions.len());
         for c in &conditions {
             let main = &responses[find(&directions, c).unwrap_or(0)];
             let mut sea_results = Vec::new();
-            for sea in &ship.sea_states {
+            for (si, sea) in ship.sea_states.iter().enumerate() {
                 let wave = WaveSpectrum::new(sea);
-                let dirs: Vec<(&ConditionResponse, f64)> = spreading(sea.spreading_exponent)
+                // (index into `responses`, weight) of every wave direction.
+                let dirs: Vec<(usize, f64)> = spreading(sea.spreading_exponent)
                     .into_iter()
                     .map(|(theta, w)| {
                         let d = Condition::from_knots_and_degrees(
                             c.speed_knots,
                             c.heading_deg + theta.to_degrees(),
                         );
-                        (&responses[find(&directions, &d).unwrap_or(0)], w)
+                        (find(&directions, &d).unwrap_or(0), w)
                     })
                     .collect();
-                let tf: Vec<_> = dirs
-                    .iter()
-                    .map(|(r, _)| transfer(r, &modes, &cut_list))
-                    .collect();
+                let tf: Vec<&Transfer> = dirs.iter().map(|(d, _)| &transfers[*d]).collect();
                 let part = |pick: &dyn Fn(usize) -> Vec<Complex64>| -> ResponseSpectrum {
                     let parts: Vec<(&ConditionResponse, f64, Vec<Complex64>)> = dirs
                         .iter()
                         .enumerate()
-                        .map(|(j, (r, w))| (*r, *w, pick(j)))
+                        .map(|(j, (d, w))| (&responses[*d], *w, pick(j)))
                         .collect();
                     spectrum_of(&parts, &wave)
                 };
@@ -389,16 +408,6 @@ impl Assessment {
                     vbm.filtered(band, true).moment(0) / m0
                 } else {
                     0.0
-                };
-                let wave_m0 = {
-                    let n = 4000;
-                    let h = (wmax - wmin) / n as f64;
-                    (0..n)
-                        .map(|i| {
-                            let (a, b) = (wmin + i as f64 * h, wmin + (i + 1) as f64 * h);
-                            0.5 * h * (wave.density(a) + wave.density(b))
-                        })
-                        .sum::<f64>()
                 };
                 let fatigue = ship
                     .fatigue
@@ -440,7 +449,7 @@ impl Assessment {
                     bending_moment_midship_spectrum: vbm.clone(),
                     heave: part(&|j| tf[j].0.clone()).statistics(sea.duration),
                     bow_acceleration: part(&|j| tf[j].1.clone()).statistics(sea.duration),
-                    wave_coverage: wave_m0 / (sea.significant_height.powi(2) / 16.0),
+                    wave_coverage: coverage[si],
                     fatigue,
                 });
             }

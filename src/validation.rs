@@ -18,6 +18,7 @@ use crate::sections::lewis::LewisForm;
 use crate::sections::multipole::heave_multipole;
 use crate::sections::radiation::Frequency;
 use crate::ship::Ship;
+use crate::strip::coefficients::deep_water_wavelength;
 use std::path::Path;
 
 /// Free-free beam roots β_n L (Blevins 1979, Table 8-1).
@@ -324,9 +325,7 @@ fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
             .frequencies
             .iter()
             .filter(|f| {
-                let lambda = 2.0 * std::f64::consts::PI * ship.gravity
-                    / (f.omega_wave * f.omega_wave)
-                    / ship.length_pp;
+                let lambda = deep_water_wavelength(f.omega_wave, ship.gravity) / ship.length_pp;
                 (0.5..=2.0).contains(&lambda)
             })
             .collect();

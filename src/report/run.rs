@@ -7,9 +7,9 @@ use super::Provenance;
 use crate::assessment::{Assessment, SPRINGING_BAND_START};
 use crate::response::ConditionResponse;
 use crate::seas::spectrum::WaveSpectrum;
+use crate::strip::coefficients::deep_water_wavelength;
 use num_complex::Complex64;
 use serde_json::{json, Value};
-use std::f64::consts::PI;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -34,7 +34,7 @@ fn condition_label(r: &ConditionResponse) -> String {
 }
 
 fn wavelength_ratio(omega: f64, gravity: f64, length: f64) -> f64 {
-    2.0 * PI * gravity / (omega * omega) / length
+    deep_water_wavelength(omega, gravity) / length
 }
 
 /// The midship bending moment RAO by force summation (the default route).
@@ -130,13 +130,7 @@ pub fn results_json(a: &Assessment) -> Value {
                 })
                 .collect();
             let we = r.omega_encounter();
-            let accel = |x: f64| -> Vec<Complex64> {
-                r.displacement_at(modes, x, false)
-                    .iter()
-                    .zip(&we)
-                    .map(|(w, e)| -e * e * w)
-                    .collect()
-            };
+            let accel = |x: f64| r.acceleration_at(modes, x);
             json!({
                 "speed_knots": r.condition.speed_knots,
                 "heading_deg": r.condition.heading_deg,

@@ -263,6 +263,15 @@ impl ConditionResponse {
             .collect()
     }
 
+    /// Vertical acceleration at `x`, −ω_e² w(x), m/s² per m wave amplitude.
+    pub fn acceleration_at(&self, modes: &DryModes, x: f64) -> Vec<Complex64> {
+        self.displacement_at(modes, x, false)
+            .into_iter()
+            .zip(&self.frequencies)
+            .map(|(w, f)| -f.omega_encounter * f.omega_encounter * w)
+            .collect()
+    }
+
     /// Pitch angle, bow down positive (THEORY.md §1): −(dψ₁/dx) ξ₁, rad per m.
     pub fn pitch_angle(&self, modes: &DryModes) -> Vec<Complex64> {
         let slope = modes.slope_at(1, modes.centre_of_gravity);

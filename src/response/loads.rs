@@ -267,18 +267,18 @@ impl LoadSummation {
         let first_probe = q.first_probe();
         let (points, probes) = pr.split_at(first_probe);
         let weights = &q.weight[..first_probe];
-        let mut order: Vec<usize> = (0..points.len()).collect();
-        order.sort_by(|&a, &b| points[a].0.total_cmp(&points[b].0));
+        // The quadrature points are generated aft to forward.
+        debug_assert!(points.windows(2).all(|w| w[0].0 <= w[1].0));
         let (mut s0, mut s1, mut sr) = (zero, zero, zero);
         let mut j = 0;
         let hull = (
-            points.iter().map(|p| p.0).fold(f64::INFINITY, f64::min),
-            points.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max),
+            points.first().map_or(f64::INFINITY, |p| p.0),
+            points.last().map_or(f64::NEG_INFINITY, |p| p.0),
         );
         for (c, &xc) in self.cuts.iter().enumerate() {
-            while j < order.len() && points[order[j]].0 < xc {
-                let (x, p, r) = points[order[j]];
-                let wt = weights[order[j]];
+            while j < points.len() && points[j].0 < xc {
+                let (x, p, r) = points[j];
+                let wt = weights[j];
                 s0 += wt * p;
                 s1 += wt * p * x;
                 sr += wt * r;

@@ -18,7 +18,7 @@
 //! the generalized coefficients and the force-summation loads of the
 //! response stage are formed.
 
-use super::diffraction::{sectional_diffraction, speed_moment, Encounter};
+use super::diffraction::{sectional_diffraction_with_phase, speed_moment, Encounter};
 use super::excitation::{froude_krylov_sectional, station_integrals, station_shapes};
 use super::quadrature::HullQuadrature;
 use super::radiation::GeneralizedRadiation;
@@ -36,6 +36,11 @@ use num_complex::Complex64;
 /// Smallest |ω_e| used, rad/s: 1e-3 √(g/L).
 pub fn min_encounter_frequency(gravity: f64, length: f64) -> f64 {
     1e-3 * (gravity / length).sqrt()
+}
+
+/// Deep-water wavelength λ = 2πg/ω₀², m (THEORY.md §1: k = ω₀²/g).
+pub fn deep_water_wavelength(omega_wave: f64, gravity: f64) -> f64 {
+    2.0 * std::f64::consts::PI * gravity / (omega_wave * omega_wave)
 }
 
 /// ω_e = ω₀ − (ω₀²/g) U cos β, with |ω_e| floored (sign kept, + at 0).
@@ -264,18 +269,25 @@ impl<'a> StripModel<'a> {
         let q = &self.quadrature;
         let (added_mass, damping) = self.table.profile(&q.x, e.omega_encounter.abs());
         let f = station_integrals(&self.shapes, e.wavenumber, e.heading);
+        // One incident phase per quadrature point for both wave forces.
+        let phase = e.phase(&q.x);
         SectionalLoads {
             froude_krylov: froude_krylov_sectional(
                 q,
                 &self.station_x,
                 f,
-                e.wavenumber,
-                e.heading,
-                e.x_mid,
+                &phase,
                 self.density,
                 self.gravity,
             ),
-            diffraction: sectional_diffraction(q, self.sections, &e, self.density, self.gravity),
+            diffraction: sectional_diffraction_with_phase(
+                q,
+                self.sections,
+                &e,
+                &phase,
+                self.density,
+                self.gravity,
+            ),
             added_mass,
             damping,
             encounter: e,
@@ -315,11 +327,6 @@ impl<'a> StripModel<'a> {
         let mut r = GeneralizedRadiation::from_profile(q, &a, &b, omega_encounter, speed);
         three_d::apply(&mut r.added_mass, &self.added_mass_factors);
         r
-    }
-
-    /// Lowest and highest encounter frequency of the section solutions.
-    pub fn frequency_range(&self) -> (f64, f64) {
-        self.table.frequency_range()
     }
 
     /// Coefficients at wave frequency ω₀ in `condition`.

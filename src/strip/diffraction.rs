@@ -16,6 +16,7 @@
 //! imaginary parts), then along the hull. For pitch ψ = −x this is the
 //! STF diffraction moment with its (x + U/(iω)) factor.
 
+use super::excitation::{incident_phase, station_shapes};
 use super::quadrature::HullQuadrature;
 use crate::interpolation::Pchip;
 use crate::sections::hull::HullSections;
@@ -38,12 +39,32 @@ pub struct Encounter {
     pub x_mid: f64,
 }
 
+impl Encounter {
+    /// The incident-wave phase e^{−ik(x − x_m) cos β} at every point of `xs`.
+    pub fn phase(&self, xs: &[f64]) -> Vec<Complex64> {
+        incident_phase(self.wavenumber, self.heading, self.x_mid, xs)
+    }
+}
+
 /// Sectional diffraction force f^D at each quadrature point, N/m per unit
 /// wave amplitude.
 pub fn sectional_diffraction(
     q: &HullQuadrature,
     sections: &HullSections,
     e: &Encounter,
+    density: f64,
+    gravity: f64,
+) -> Vec<Complex64> {
+    sectional_diffraction_with_phase(q, sections, e, &e.phase(&q.x), density, gravity)
+}
+
+/// [`sectional_diffraction`] with the incident phase at the quadrature
+/// points already computed (shared with the Froude–Krylov force).
+pub fn sectional_diffraction_with_phase(
+    q: &HullQuadrature,
+    sections: &HullSections,
+    e: &Encounter,
+    phase: &[Complex64],
     density: f64,
     gravity: f64,
 ) -> Vec<Complex64> {
@@ -81,10 +102,8 @@ pub fn sectional_diffraction(
     let (re, im) = (Pchip::new(xs.clone(), re), Pchip::new(xs, im));
     let factor = density * gravity * e.omega_encounter / e.omega_wave;
     q.x.iter()
-        .map(|&x| {
-            let phase = Complex64::from_polar(1.0, -e.wavenumber * (x - e.x_mid) * e.heading.cos());
-            factor * phase * Complex64::new(re.at(x), im.at(x))
-        })
+        .zip(phase)
+        .map(|(&x, phase)| factor * phase * Complex64::new(re.at(x), im.at(x)))
         .collect()
 }
 
@@ -119,29 +138,26 @@ pub fn relative_motion_sectional_diffraction(
     e: &Encounter,
 ) -> Vec<Complex64> {
     use crate::sections::froude_krylov::froude_krylov_integral;
-    use crate::sections::geometry::SectionShape;
     let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
-    let attenuation: Vec<f64> = hull
-        .stations
+    let attenuation: Vec<f64> = station_shapes(hull)
         .iter()
-        .map(|s| {
-            let b = s.beam();
-            if s.contour.is_empty() || b <= 0.0 {
-                0.0
-            } else {
-                froude_krylov_integral(&SectionShape::new(s.contour.clone()), e.wavenumber, 0.0) / b
+        .zip(&hull.stations)
+        .map(|(shape, s)| match shape {
+            Some(shape) if s.beam() > 0.0 => {
+                froude_krylov_integral(shape, e.wavenumber, 0.0) / s.beam()
             }
+            _ => 0.0,
         })
         .collect();
     let attenuation = Pchip::new(xs, attenuation);
     let we = e.omega_encounter;
     let (a, b) = table.profile(&q.x, we.abs());
+    let phase = e.phase(&q.x);
     q.x.iter()
         .enumerate()
         .map(|(i, &x)| {
             let m = Complex64::new(a[i], -b[i] / we); // a + b/(iω_e)
-            let phase = Complex64::from_polar(1.0, -e.wavenumber * (x - e.x_mid) * e.heading.cos());
-            -we * e.omega_wave * attenuation.at(x) * phase * m
+            -we * e.omega_wave * attenuation.at(x) * phase[i] * m
         })
         .collect()
 }

@@ -20,26 +20,30 @@ use crate::sections::geometry::SectionShape;
 use crate::ship::Hull;
 use num_complex::Complex64;
 
+/// The incident-wave phase e^{−ik(x − x_mid) cos β} at every point of
+/// `xs` (THEORY.md §6; midship phase origin, see the module doc).
+pub fn incident_phase(k: f64, beta: f64, x_mid: f64, xs: &[f64]) -> Vec<Complex64> {
+    xs.iter()
+        .map(|&x| Complex64::from_polar(1.0, -k * (x - x_mid) * beta.cos()))
+        .collect()
+}
+
 /// Sectional Froude–Krylov force ρ g F(x) e^{−ik(x − x_mid) cos β} at
 /// the quadrature points, N/m per unit wave amplitude, from F at the
-/// stations `f_stations` (interpolated along the hull with PCHIP).
-#[allow(clippy::too_many_arguments)]
+/// stations `f_stations` (interpolated along the hull with PCHIP) and the
+/// incident phase at the quadrature points ([`incident_phase`]).
 pub fn froude_krylov_sectional(
     q: &HullQuadrature,
     station_x: &[f64],
     f_stations: Vec<f64>,
-    k: f64,
-    beta: f64,
-    x_mid: f64,
+    phase: &[Complex64],
     density: f64,
     gravity: f64,
 ) -> Vec<Complex64> {
     let profile = Pchip::new(station_x.to_vec(), f_stations);
     q.x.iter()
-        .map(|&x| {
-            let phase = Complex64::from_polar(1.0, -k * (x - x_mid) * beta.cos());
-            density * gravity * profile.at(x) * phase
-        })
+        .zip(phase)
+        .map(|(&x, phase)| density * gravity * profile.at(x) * phase)
         .collect()
 }
 
@@ -76,6 +80,7 @@ pub fn froude_krylov_excitation(
 ) -> Vec<Complex64> {
     let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
     let f = station_integrals(&station_shapes(hull), k, beta);
-    let p = froude_krylov_sectional(q, &xs, f, k, beta, x_mid, density, gravity);
+    let phase = incident_phase(k, beta, x_mid, &q.x);
+    let p = froude_krylov_sectional(q, &xs, f, &phase, density, gravity);
     q.generalized_force(&p, &vec![Complex64::new(0.0, 0.0); p.len()])
 }
