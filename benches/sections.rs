@@ -1,11 +1,15 @@
 //! Section hydrodynamics: one heave solve of a box-like Great Lakes midship
-//! section (Lewis B/T = 3.5, σ = 0.95) at the springing frequency
-//! ω²B/(2g) = 6, with the default settings (32 panels, lid, Richardson),
-//! and its parts: the Green function and one E1 evaluation.
+//! section (Lewis B/T = 3.5, σ = 0.95, 16 contour points) at the springing
+//! frequency ω²B/(2g) = 6, with the default settings (32 body panels on
+//! the fine mesh, 16 on the coarse one, lid, Richardson): cold (every
+//! influence computed) and as in a hull sweep (the frequency-independent
+//! logarithmic influences of the meshes cached); and its parts: the Green
+//! function, one E1 evaluation, one dense solve.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
-use springing::sections::coefficients::SectionSolver;
+use springing::linalg::ComplexLu;
+use springing::sections::coefficients::{RankineCache, SectionSolver};
 use springing::sections::e1::exp_e1;
 use springing::sections::geometry::SectionShape;
 use springing::sections::green::pulsating_source;
@@ -16,15 +20,46 @@ use std::hint::black_box;
 fn section(c: &mut Criterion) {
     let (g, rho, beam) = (9.81, 1000.0, 32.0);
     let form = LewisForm::fit(beam, beam / 3.5, 0.95).expect("Lewis form");
-    let shape = SectionShape::new(form.contour(24));
+    let shape = SectionShape::new(form.contour(16));
     let omega = (6.0 * 2.0 * g / beam).sqrt();
     let solver = SectionSolver::default();
+    let frequency = Frequency::Finite(omega);
     c.bench_function("section_heave_default", |b| {
         b.iter(|| {
             solver
-                .heave(black_box(&shape), Frequency::Finite(omega), g, rho)
+                .heave(black_box(&shape), frequency, g, rho)
                 .expect("solves")
         })
+    });
+    let cache = RankineCache::default();
+    solver
+        .heave_solutions_cached(&shape, frequency, g, rho, Some(&cache))
+        .expect("solves");
+    c.bench_function("section_heave_default_cached_logs", |b| {
+        b.iter(|| {
+            solver
+                .heave_solutions_cached(black_box(&shape), frequency, g, rho, Some(&cache))
+                .expect("solves")
+                .coefficients()
+        })
+    });
+    // The dense solve alone, on the fine mesh's 54 unknowns.
+    let mesh = shape
+        .mesh(
+            solver.coarse_panels(&shape, frequency, g),
+            solver.coarse_lid_panels(&shape, frequency, g),
+        )
+        .refined();
+    let n = mesh.body.len() + mesh.lid.len();
+    let matrix = faer::Mat::<Complex64>::from_fn(n, n, |i, j| {
+        Complex64::new(
+            if i == j { 3.0 } else { 0.0 } + 1.0 / (1.0 + (i + 2 * j) as f64),
+            0.1,
+        )
+    });
+    let rhs = vec![Complex64::new(1.0, 0.0); n];
+    c.bench_function(&format!("dense_complex_lu_{n}"), |b| {
+        b.iter(|| ComplexLu::new(black_box(matrix.clone())).solve(&rhs))
     });
     let k = omega * omega / g;
     c.bench_function("pulsating_source", |b| {
@@ -39,8 +74,14 @@ fn section(c: &mut Criterion) {
     c.bench_function("exp_e1", |b| {
         b.iter(|| exp_e1(black_box(Complex64::new(-5.0, 8.0))))
     });
+    // On a grid node (one term) and at a cell corner (the most terms).
     c.bench_function("exp_e1_fast", |b| {
         b.iter(|| springing::sections::e1_table::exp_e1_fast(black_box(Complex64::new(-5.0, 8.0))))
+    });
+    c.bench_function("exp_e1_fast_cell_corner", |b| {
+        b.iter(|| {
+            springing::sections::e1_table::exp_e1_fast(black_box(Complex64::new(-1.0625, 1.0625)))
+        })
     });
 }
 

@@ -22,6 +22,7 @@ pub mod beam;
 pub mod conventions;
 pub mod error;
 pub mod interpolation;
+pub mod linalg;
 pub mod quadrature;
 pub mod report;
 pub mod response;

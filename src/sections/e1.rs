@@ -24,7 +24,7 @@
 use num_complex::Complex64;
 
 /// Euler–Mascheroni constant γ.
-const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
 /// Relative truncation tolerance of [`exp_e1`] (full double precision).
 pub const FULL_PRECISION: f64 = 1e-17;

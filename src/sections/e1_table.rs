@@ -20,7 +20,7 @@
 //! results do not depend on which thread builds it. A test checks the
 //! expansion against [`super::e1::exp_e1`] over the whole quadrant.
 
-use super::e1::exp_e1_to;
+use super::e1::{exp_e1_to, EULER_GAMMA};
 use num_complex::Complex64;
 use std::sync::OnceLock;
 
@@ -32,11 +32,34 @@ pub const TABLE_EXTENT: f64 = 48.0;
 pub const TABLE_MIN: f64 = 1.5;
 /// Truncation tolerance of the expansions.
 const TOLERANCE: f64 = 1e-12;
+/// 1/n for n = 0 … 21 (entry 0 unused).
+const RECIPROCALS: [f64; 22] = {
+    let mut r = [0.0; 22];
+    let mut n = 1;
+    while n < 22 {
+        r[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    r
+};
 
-/// Values g(w₀) on the grid w₀ = −j h + i·i h.
+/// The values stored at one grid node w₀.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    /// g(w₀) = e^{w₀} E1(w₀).
+    g: Complex64,
+    /// F(w₀) = g(w₀) + ln w₀.
+    f_integral: Complex64,
+    /// G(w₀) = g(w₀) + (1 + w₀) ln w₀ − w₀.
+    g_integral: Complex64,
+    /// e^{w̄₀}.
+    wave: Complex64,
+}
+
+/// The grid w₀ = −j h + i·i h, row-major in j.
 struct Table {
     nodes: usize,
-    values: Vec<Complex64>,
+    values: Vec<Node>,
 }
 
 impl Table {
@@ -47,13 +70,33 @@ impl Table {
             for i in 0..nodes {
                 let w = Complex64::new(-(j as f64) * SPACING, i as f64 * SPACING);
                 values.push(if w.norm() < 1.0 {
-                    Complex64::new(0.0, 0.0) // never used
+                    // Never used (|z| ≥ TABLE_MIN picks nodes with |w₀| ≥ 1.41).
+                    Node {
+                        g: Complex64::new(0.0, 0.0),
+                        f_integral: Complex64::new(0.0, 0.0),
+                        g_integral: Complex64::new(0.0, 0.0),
+                        wave: Complex64::new(0.0, 0.0),
+                    }
                 } else {
-                    exp_e1_to(w, 1e-16)
+                    let direct = WaveTerms::direct(w, 1e-16);
+                    Node {
+                        g: direct.exp_e1,
+                        f_integral: direct.f_integral,
+                        g_integral: direct.g_integral,
+                        wave: direct.wave,
+                    }
                 });
             }
         }
         Table { nodes, values }
+    }
+
+    /// The node nearest `z` (in the quadrant, inside the extent).
+    fn nearest(&self, z: Complex64) -> (Complex64, &Node) {
+        let i = ((z.im / SPACING).round() as usize).min(self.nodes - 1);
+        let j = ((-z.re / SPACING).round() as usize).min(self.nodes - 1);
+        let w0 = Complex64::new(-(j as f64) * SPACING, i as f64 * SPACING);
+        (w0, &self.values[j * self.nodes + i])
     }
 }
 
@@ -62,27 +105,27 @@ fn table() -> &'static Table {
     TABLE.get_or_init(Table::new)
 }
 
+/// Whether `z` (with Im z ≥ 0) is evaluated from the grid.
+fn on_grid(z: Complex64) -> bool {
+    z.re <= 0.0
+        && z.norm_sqr() >= TABLE_MIN * TABLE_MIN
+        && -z.re <= TABLE_EXTENT
+        && z.im <= TABLE_EXTENT
+}
+
 /// e^z E1(z) to ≈1e-12 relative (principal branch, limit from above on the
 /// negative real axis), fast in the quadrant Re z ≤ 0 ≤ Im z.
 pub fn exp_e1_fast(z: Complex64) -> Complex64 {
     if z.im < 0.0 {
         return exp_e1_fast(z.conj()).conj();
     }
-    if z.re > 0.0
-        || z.norm_sqr() < TABLE_MIN * TABLE_MIN
-        || -z.re > TABLE_EXTENT
-        || z.im > TABLE_EXTENT
-    {
+    if !on_grid(z) {
         return exp_e1_to(z, TOLERANCE);
     }
-    let t = table();
-    let i = (z.im / SPACING).round() as usize;
-    let j = (-z.re / SPACING).round() as usize;
-    let (i, j) = (i.min(t.nodes - 1), j.min(t.nodes - 1));
-    let w0 = Complex64::new(-(j as f64) * SPACING, i as f64 * SPACING);
+    let (w0, node) = table().nearest(z);
     let d = z - w0;
     let minus_inv = -w0.inv();
-    let mut c = t.values[j * t.nodes + i];
+    let mut c = node.g;
     let mut sum = c;
     let (mut power_inv, mut power_d) = (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0));
     for n in 1..20 {
@@ -96,6 +139,101 @@ pub fn exp_e1_fast(z: Complex64) -> Complex64 {
         }
     }
     sum
+}
+
+/// The functions the closed-form panel integrals of the free-surface
+/// Green function need at one point z ([`super::influence`]): g = e^z E1(z),
+/// its antiderivative F = g + ln z (F' = g since g' = g − 1/z), F's
+/// antiderivative G = g + (1 + z) ln z − z, and e^{z̄}.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveTerms {
+    /// g(z) = e^z E1(z).
+    pub exp_e1: Complex64,
+    /// F(z) = e^z E1(z) + ln z (→ −γ as z → 0).
+    pub f_integral: Complex64,
+    /// G(z) = e^z E1(z) + (1 + z) ln z − z (→ −γ as z → 0).
+    pub g_integral: Complex64,
+    /// e^{z̄}.
+    pub wave: Complex64,
+}
+
+impl WaveTerms {
+    /// All four at `z` to ≈1e-12 relative: from the nearest grid node by
+    /// one Taylor series (g(w₀ + d) = Σ cₙ dⁿ gives F = F(w₀) +
+    /// Σ cₙ dⁿ⁺¹/(n+1) and G = G(w₀) + F(w₀) d + Σ cₙ dⁿ⁺²/((n+1)(n+2));
+    /// e^{z̄} = e^{w̄₀} e^{d̄}), or directly off the grid. The terms shrink
+    /// at least as fast as |d/w₀|ⁿ ≤ 0.063ⁿ.
+    pub fn new(z: Complex64) -> WaveTerms {
+        if z.im < 0.0 {
+            return WaveTerms::new(z.conj()).conjugate();
+        }
+        if !on_grid(z) {
+            return WaveTerms::direct(z, TOLERANCE);
+        }
+        let (w0, node) = table().nearest(z);
+        let d = z - w0;
+        // eₙ = cₙ dⁿ = (eₙ₋₁ d + qⁿ)/n with q = −d/w₀: two independent
+        // products per term, and constant reciprocals instead of divisions.
+        let q = -d / w0;
+        let (mut term, mut q_n) = (node.g, Complex64::new(1.0, 0.0));
+        let mut g = term;
+        let mut over_1 = term; // Σ eₙ/(n+1)
+        let mut over_2 = term * 0.5; // Σ eₙ/((n+1)(n+2))
+        for n in 1..RECIPROCALS.len() - 2 {
+            q_n *= q;
+            term = (term * d + q_n) * RECIPROCALS[n];
+            g += term;
+            over_1 += term * RECIPROCALS[n + 1];
+            over_2 += term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
+            if term.norm_sqr() <= TOLERANCE * TOLERANCE * g.norm_sqr() {
+                break;
+            }
+        }
+        let f_integral = node.f_integral + over_1 * d;
+        let g_integral = node.g_integral + node.f_integral * d + over_2 * d * d;
+        // e^{d̄} (|d| ≤ h/√2 = 0.088, so no overflow and full precision).
+        let exp_d = d.conj().exp();
+        WaveTerms {
+            exp_e1: g,
+            f_integral,
+            g_integral,
+            wave: node.wave * exp_d,
+        }
+    }
+
+    /// Direct evaluation (series / continued fraction / asymptotic
+    /// expansion truncated at `tolerance`, and the elementary functions).
+    pub fn direct(z: Complex64, tolerance: f64) -> WaveTerms {
+        let wave = z.conj().exp();
+        if z.norm_sqr() == 0.0 {
+            let limit = Complex64::new(-EULER_GAMMA, 0.0);
+            return WaveTerms {
+                exp_e1: Complex64::new(f64::INFINITY, 0.0),
+                f_integral: limit,
+                g_integral: limit,
+                wave,
+            };
+        }
+        let g = exp_e1_to(z, tolerance);
+        // Principal branch, Im ln z = +π on the negative real axis from above.
+        let ln_z = Complex64::new(0.5 * z.norm_sqr().ln(), z.im.atan2(z.re));
+        let f_integral = g + ln_z;
+        WaveTerms {
+            exp_e1: g,
+            f_integral,
+            g_integral: f_integral + z * ln_z - z,
+            wave,
+        }
+    }
+
+    fn conjugate(self) -> WaveTerms {
+        WaveTerms {
+            exp_e1: self.exp_e1.conj(),
+            f_integral: self.f_integral.conj(),
+            g_integral: self.g_integral.conj(),
+            wave: self.wave.conj(),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -124,5 +262,39 @@ mod tests {
         ] {
             assert!((exp_e1_fast(z) - exp_e1(z)).norm() < 2e-12 * exp_e1(z).norm());
         }
+    }
+
+    /// The grid evaluation of all four terms against the direct one, over
+    /// the quadrant and across the grid boundary (|z| = 1.5).
+    #[test]
+    fn wave_terms_agree_with_direct_evaluation() {
+        let mut worst: f64 = 0.0;
+        for a in 0..=120 {
+            for b in 0..=120 {
+                let z = Complex64::new(-0.4 * a as f64 - 0.031, 0.4 * b as f64 + 0.017);
+                let (fast, full) = (WaveTerms::new(z), WaveTerms::direct(z, 1e-17));
+                for (u, v) in [
+                    (fast.exp_e1, full.exp_e1),
+                    (fast.f_integral, full.f_integral),
+                    (fast.g_integral, full.g_integral),
+                    (fast.wave, full.wave),
+                ] {
+                    worst = worst.max((u - v).norm() / v.norm());
+                }
+            }
+        }
+        assert!(worst < 2e-12, "{worst}");
+        // F and G are the antiderivatives: central differences.
+        let (z, h) = (Complex64::new(-3.3, 2.2), 1e-5);
+        let at = |dz: f64| WaveTerms::new(z + dz);
+        let df = (at(h).f_integral - at(-h).f_integral) / (2.0 * h);
+        let dg = (at(h).g_integral - at(-h).g_integral) / (2.0 * h);
+        assert!((df - at(0.0).exp_e1).norm() < 1e-6 && (dg - at(0.0).f_integral).norm() < 1e-6);
+        // Limits at 0 and the conjugate half-plane.
+        let zero = WaveTerms::new(Complex64::new(0.0, 0.0));
+        assert!((zero.f_integral.re + EULER_GAMMA).abs() < 1e-15);
+        let below = WaveTerms::new(Complex64::new(-2.0, -5.0));
+        let above = WaveTerms::new(Complex64::new(-2.0, 5.0));
+        assert!((below.g_integral - above.g_integral.conj()).norm() < 1e-14);
     }
 }

@@ -7,6 +7,7 @@
 //! - [`e1`]: complex exponential integral e^z E1(z);
 //! - [`green`]: deep-water 2-D pulsating source and its regular part;
 //! - [`panel`]: straight panels and closed-form log integrals;
+//! - [`influence`]: rows of panel influence coefficients in closed form;
 //! - [`geometry`]: section shapes, body and lid meshes;
 //! - [`radiation`]: close-fit source solver (heave radiation, any
 //!   symmetric normal velocity) with irregular-frequency removal;
@@ -25,6 +26,7 @@ pub mod froude_krylov;
 pub mod geometry;
 pub mod green;
 pub mod hull;
+pub mod influence;
 pub mod lewis;
 pub mod multipole;
 pub mod panel;

@@ -34,7 +34,8 @@ pub struct LogIntegral {
 impl Panel {
     /// Length.
     pub fn length(&self) -> f64 {
-        (self.b[0] - self.a[0]).hypot(self.b[1] - self.a[1])
+        let (dy, dz) = (self.b[0] - self.a[0], self.b[1] - self.a[1]);
+        (dy * dy + dz * dz).sqrt()
     }
 
     /// Midpoint (collocation point).

@@ -26,9 +26,9 @@
 //! wrong for a source layer: its potential is continuous, so it would force
 //! φ = 0 at the waterline point of the exterior field too.)
 //!
-//! G = ln r + ln r₂ + R ([`super::green`]): both logarithms are integrated
-//! in closed form ([`super::panel`]), the remainder
-//! R = 2 ln K − 2 Re[e^w E1(w) + ln w] + 2πi e^{w̄} by 8-point Gauss.
+//! G = ln r + ln r₂ + R ([`super::green`]): the logarithms and the
+//! remainder R = 2 ln K − 2 Re[e^w E1(w) + ln w] + 2πi e^{w̄} are all
+//! integrated in closed form from panel-end values ([`super::influence`]).
 //! At infinite frequency (rigid lid, φ = 0 on z = 0) G = ln r − ln r₂,
 //! integrated exactly; no irregular frequencies exist there.
 //!
@@ -38,11 +38,12 @@
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::geometry::SectionMesh;
-use super::green::regular_part;
+use super::influence::{influence_row, logarithmic_row, wave_row};
 use super::panel::Panel;
 use crate::error::SectionError;
-use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
-use nalgebra::{DMatrix, DVector};
+use crate::linalg::ComplexLu;
+use crate::quadrature::GAUSS8;
+use faer::Mat;
 use num_complex::Complex64;
 
 /// Frequency of a radiation problem.
@@ -166,9 +167,10 @@ impl SymmetricSolution {
         let nb = mesh.body.len();
         let n = nb + lid.len();
         let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
-        let mut matrix = DMatrix::<Complex64>::zeros(n, n);
-        let mut potential = DMatrix::<Complex64>::zeros(nb, n);
-        let mut rhs = DVector::<Complex64>::zeros(n);
+        let mut matrix = Mat::<Complex64>::zeros(n, n);
+        let mut potential = vec![Complex64::new(0.0, 0.0); nb * n];
+        let mut rhs = vec![Complex64::new(0.0, 0.0); n];
+        let cached = rankine.filter(|r| r.entries.len() == n * n);
         for (i, collocation) in sources.iter().enumerate() {
             let p = collocation.midpoint();
             let normal = collocation.normal();
@@ -176,21 +178,22 @@ impl SymmetricSolution {
             if on_body {
                 rhs[i] = normal_velocity(collocation);
             }
-            for (j, source) in sources.iter().enumerate() {
-                let inf = match (k, rankine.filter(|r| r.entries.len() == n * n)) {
-                    (Some(k), Some(r)) => {
-                        let [value, d_dy, d_dz] = r.entries[i * n + j];
-                        let mut inf = wave_influence(k, p, source);
-                        inf.value += value;
-                        inf.d_dy += d_dy;
-                        inf.d_dz += d_dz;
-                        inf
+            let row = match (k, cached) {
+                (Some(k), Some(r)) => {
+                    let mut row = wave_row(k, p, &sources);
+                    for (inf, logs) in row.iter_mut().zip(&r.entries[i * n..(i + 1) * n]) {
+                        inf.value += logs[0];
+                        inf.d_dy += logs[1];
+                        inf.d_dz += logs[2];
                     }
-                    _ => influence(k, p, source, i == j),
-                };
+                    row
+                }
+                _ => influence_row(k, p, &sources, Some(i)),
+            };
+            for (j, inf) in row.iter().enumerate() {
                 if on_body {
                     matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
-                    potential[(i, j)] = inf.value;
+                    potential[i * n + j] = inf.value;
                 } else {
                     matrix[(i, j)] = inf.d_dz;
                 }
@@ -200,19 +203,20 @@ impl SymmetricSolution {
             Frequency::Finite(w) => w,
             Frequency::Infinite => f64::INFINITY,
         };
-        let sigma = matrix
-            .lu()
+        let sigma = ComplexLu::new(matrix)
             .solve(&rhs)
-            .filter(|s| s.iter().all(|v| v.re.is_finite() && v.im.is_finite()))
             .ok_or(SectionError::SingularSystem {
                 omega: omega_value,
                 panels: nb,
             })?;
-        let phi = &potential * &sigma;
+        let phi: Vec<Complex64> = potential
+            .chunks_exact(n)
+            .map(|row| row.iter().zip(&sigma).map(|(g, s)| g * s).sum())
+            .collect();
         Ok(SymmetricSolution {
             wavenumber: k,
-            sources: sigma.iter().copied().collect(),
-            potential: phi.iter().copied().collect(),
+            sources: sigma,
+            potential: phi,
         })
     }
 
@@ -243,76 +247,15 @@ impl HeaveRadiation {
             Frequency::Infinite => None,
         };
         let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
+        let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
         let mut out = [Complex64::new(0.0, 0.0); 3];
-        for (s, panel) in self.sources.iter().zip(mesh.body.iter().chain(lid.iter())) {
-            let inf = influence(k, p, panel, false);
+        for (s, inf) in self.sources.iter().zip(influence_row(k, p, &sources, None)) {
             out[0] += s * inf.value;
             out[1] += s * inf.d_dy;
             out[2] += s * inf.d_dz;
         }
         out
     }
-}
-
-/// ∫ G over a source panel and its centreplane mirror: value and gradient
-/// at `p`; `own` when `p` is the source panel's own midpoint.
-struct Influence {
-    value: Complex64,
-    d_dy: Complex64,
-    d_dz: Complex64,
-}
-
-fn influence(k: Option<f64>, p: [f64; 2], source: &Panel, own: bool) -> Influence {
-    let [value, d_dy, d_dz] = log_influence(k.is_some(), p, source, own);
-    let mut out = match k {
-        Some(k) => wave_influence(k, p, source),
-        None => Influence {
-            value: Complex64::new(0.0, 0.0),
-            d_dy: Complex64::new(0.0, 0.0),
-            d_dz: Complex64::new(0.0, 0.0),
-        },
-    };
-    out.value += value;
-    out.d_dy += d_dy;
-    out.d_dz += d_dz;
-    out
-}
-
-/// ∫ (ln r ± ln r₂) over a source panel and its centreplane mirror, in
-/// closed form: + at finite frequency, − at infinite (value, ∂/∂y, ∂/∂z).
-fn log_influence(finite: bool, p: [f64; 2], source: &Panel, own: bool) -> [f64; 3] {
-    let mut out = [0.0; 3];
-    let sign = if finite { 1.0 } else { -1.0 };
-    for (half, is_self) in [(*source, own), (source.mirrored_in_centreplane(), false)] {
-        let image = half.mirrored_in_free_surface();
-        let direct = half.log_integral(p, is_self);
-        // A lid panel is its own image.
-        let reflected = image.log_integral(p, is_self && image == half);
-        out[0] += direct.value + sign * reflected.value;
-        out[1] += direct.d_dy + sign * reflected.d_dy;
-        out[2] += direct.d_dz + sign * reflected.d_dz;
-    }
-    out
-}
-
-/// ∫ R over a source panel and its mirror by Gauss quadrature (the
-/// frequency-dependent part).
-fn wave_influence(k: f64, p: [f64; 2], source: &Panel) -> Influence {
-    let mut out = Influence {
-        value: Complex64::new(0.0, 0.0),
-        d_dy: Complex64::new(0.0, 0.0),
-        d_dz: Complex64::new(0.0, 0.0),
-    };
-    for half in [*source, source.mirrored_in_centreplane()] {
-        let l = half.length();
-        for &(t, wt) in gauss_rule(k, p, &half) {
-            let r = regular_part(k, p, half.point(t));
-            out.value += wt * l * r.value;
-            out.d_dy += wt * l * r.d_dy;
-            out.d_dz += wt * l * r.d_dz;
-        }
-    }
-    out
 }
 
 /// The frequency-independent part of the finite-frequency influence
@@ -332,31 +275,8 @@ impl RankineInfluence {
         let sources: Vec<&Panel> = mesh.body.iter().chain(mesh.lid.iter()).collect();
         let mut entries = Vec::with_capacity(sources.len() * sources.len());
         for (i, c) in sources.iter().enumerate() {
-            let p = c.midpoint();
-            for (j, s) in sources.iter().enumerate() {
-                entries.push(log_influence(true, p, s, i == j));
-            }
+            entries.extend(logarithmic_row(true, c.midpoint(), &sources, Some(i)));
         }
         RankineInfluence { entries }
-    }
-}
-
-/// Gauss rule for the regular part over `panel` seen from `p`: R is
-/// smooth except near the image point (log singularity) and oscillates on
-/// the scale 1/K, so far panels that are short against the wave need few
-/// points. Thresholds are set so that the multipole comparison of
-/// tests/sections is unchanged to 1e-5.
-fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
-    let l = panel.length();
-    let m = panel.midpoint();
-    let dy = p[0] - m[0];
-    // Distance to the panel's free-surface image (R's singular point).
-    let d = dy.hypot(p[1] + m[1]);
-    if d > 4.0 * l && k * l < 0.5 {
-        &GAUSS2
-    } else if d > 1.5 * l && k * l < 1.0 {
-        &GAUSS4
-    } else {
-        &GAUSS8
     }
 }

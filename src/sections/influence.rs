@@ -1,0 +1,466 @@
+//! Influence coefficients of the close-fit source method (THEORY.md §4):
+//! the potential and gradient at a field point P of a unit source density
+//! on a straight panel and on its centreplane mirror, ∫ G(P, Q) ds_Q, for
+//! a whole row of source panels at once.
+//!
+//! G = ln r + ln r₂ + R ([`super::green`]) at finite frequency and
+//! G = ln r − ln r₂ at ω = ∞. Every part is integrated in closed form from
+//! values at the panel ends, so adjacent panels share their vertex
+//! evaluations (one logarithm per vertex and one angle per panel for the
+//! Rankine part; one e^w E1(w), one complex logarithm and one exponential
+//! per vertex for the wave part).
+//!
+//! **Rankine part**, panel A→B of length L, local coordinates of P
+//! ξ = (P−A)·t, η = (P−A)·ν, u₀ = −ξ, u₁ = L − ξ, r_A = |P−A|, r_B = |P−B|,
+//! α = atan2(ηL, u₀u₁ + η²) the signed angle the panel subtends at P
+//! (π on the panel itself, from the fluid side):
+//!
+//! ```text
+//! ∫ ln r ds = u₁ ln r_B − u₀ ln r_A − L + η α,
+//! ∂/∂ξ = ln r_A − ln r_B,   ∂/∂η = α
+//! ```
+//!
+//! **Wave part**, R = 2 ln K − 2 Re[g(w)] + 2πi e^{w̄} with
+//! g(w) = e^w E1(w) + ln w and w = K(z + z_Q + i s (y − y_Q)), s = sgn(y − y_Q).
+//! On a panel that does not cross y_Q = y, w is linear in the arc length
+//! (|dw/ds| = K), so with d/dw [e^w E1(w)] = e^w E1(w) − 1/w:
+//!
+//! ```text
+//! ∫ g dw      = G(w) = e^w E1(w) + (1 + w) ln w − w
+//! ∫ e^w E1 dw = F(w) = e^w E1(w) + ln w
+//! ∫_A^B R ds = ℓ [2 ln K − 2 Re ΔG/Δw + 2πi Δe^{w̄}/Δw̄]
+//! ∂R/∂z = −2K Re[e^w E1] + 2πiK e^{w̄},  ∂R/∂y = s (2K Im[e^w E1] + 2πK e^{w̄})
+//! ```
+//!
+//! Both G and F tend to −γ as w → 0 (source and field point on the free
+//! surface), so lid panels need no special treatment. A panel that crosses
+//! y_Q = y is split there. When the panel is short against the wave
+//! (K L below [`SHORT_PANEL`]) the end differences would cancel, and the
+//! panel is integrated by Gauss quadrature of R instead.
+
+use super::e1_table::WaveTerms;
+use super::green::regular_part;
+use super::panel::Panel;
+use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
+use num_complex::Complex64;
+
+/// K·L below which a panel's wave part is integrated by quadrature: the
+/// closed form divides end differences by K L, losing ≈ 1e-12/(K L) of
+/// the e^w E1 table accuracy (≈ 1e-10 here).
+pub const SHORT_PANEL: f64 = 0.01;
+
+/// ∫ G over a source panel and its centreplane mirror: potential and
+/// gradient at the field point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Influence {
+    /// ∫ G ds.
+    pub value: Complex64,
+    /// ∂/∂y of it.
+    pub d_dy: Complex64,
+    /// ∂/∂z of it.
+    pub d_dz: Complex64,
+}
+
+impl Influence {
+    const ZERO: Influence = Influence {
+        value: Complex64::new(0.0, 0.0),
+        d_dy: Complex64::new(0.0, 0.0),
+        d_dz: Complex64::new(0.0, 0.0),
+    };
+
+    fn add(&mut self, other: Influence) {
+        self.value += other.value;
+        self.d_dy += other.d_dy;
+        self.d_dz += other.d_dz;
+    }
+
+    fn add_real(&mut self, [value, d_dy, d_dz]: [f64; 3]) {
+        self.value += value;
+        self.d_dy += d_dy;
+        self.d_dz += d_dz;
+    }
+}
+
+/// The full influence of every panel of `sources` (and its mirror) at
+/// `p`: wave part at wavenumber `k` (None: ω = ∞) plus the logarithms;
+/// `own` is the index of the panel whose midpoint `p` is, if any.
+pub fn influence_row(
+    k: Option<f64>,
+    p: [f64; 2],
+    sources: &[&Panel],
+    own: Option<usize>,
+) -> Vec<Influence> {
+    let mut row = match k {
+        Some(k) => wave_row(k, p, sources),
+        None => vec![Influence::ZERO; sources.len()],
+    };
+    for (out, logs) in row
+        .iter_mut()
+        .zip(logarithmic_row(k.is_some(), p, sources, own))
+    {
+        out.add_real(logs);
+    }
+    row
+}
+
+/// ∫ (ln r ± ln r₂) over every source panel and its mirror seen from `p`:
+/// + at finite frequency, − at ω = ∞ (value, ∂/∂y, ∂/∂z).
+pub fn logarithmic_row(
+    finite: bool,
+    p: [f64; 2],
+    sources: &[&Panel],
+    own: Option<usize>,
+) -> Vec<[f64; 3]> {
+    let sign = if finite { 1.0 } else { -1.0 };
+    let mut ends = [VertexMemo::default(), VertexMemo::default()];
+    let log_r = |q: [f64; 2]| {
+        let dy = p[0] - q[0];
+        let (dz, dz_image) = (p[1] - q[1], p[1] + q[1]);
+        [
+            0.5 * (dy * dy + dz * dz).ln(),
+            0.5 * (dy * dy + dz_image * dz_image).ln(),
+        ]
+    };
+    sources
+        .iter()
+        .enumerate()
+        .map(|(j, source)| {
+            let mut out = [0.0; 3];
+            let halves = [**source, source.mirrored_in_centreplane()];
+            for (h, (half, memo)) in halves.iter().zip(&mut ends).enumerate() {
+                let is_self = h == 0 && own == Some(j);
+                let [ln_a, ln_b] = memo.ends(half, log_r);
+                let direct = log_panel(p, half, [ln_a[0], ln_b[0]], is_self);
+                let image = half.mirrored_in_free_surface();
+                // A lid panel is its own image.
+                let reflected = log_panel(p, &image, [ln_a[1], ln_b[1]], is_self && image == *half);
+                for c in 0..3 {
+                    out[c] += direct[c] + sign * reflected[c];
+                }
+            }
+            out
+        })
+        .collect()
+}
+
+/// ∫ ln|P − Q| ds over `panel` and its P-gradient, from the logarithms of
+/// the end distances `[ln r_A, ln r_B]`; `on_panel` when P is the panel's
+/// midpoint (limit from the side the normal points to).
+fn log_panel(p: [f64; 2], panel: &Panel, [ln_a, ln_b]: [f64; 2], on_panel: bool) -> [f64; 3] {
+    let l = panel.length();
+    let t = [(panel.b[0] - panel.a[0]) / l, (panel.b[1] - panel.a[1]) / l];
+    let nu = [t[1], -t[0]];
+    let d = [p[0] - panel.a[0], p[1] - panel.a[1]];
+    let xi = d[0] * t[0] + d[1] * t[1];
+    let eta = if on_panel {
+        0.0
+    } else {
+        d[0] * nu[0] + d[1] * nu[1]
+    };
+    let (u0, u1) = (-xi, l - xi);
+    let alpha = (eta * l).atan2(u0 * u1 + eta * eta);
+    // u ln r → 0 where r → 0 (only u = 0 can have r = 0).
+    let u_ln = |u: f64, ln_r: f64| if u == 0.0 { 0.0 } else { u * ln_r };
+    let value = u_ln(u1, ln_b) - u_ln(u0, ln_a) - l + eta * alpha;
+    let d_xi = ln_a - ln_b;
+    [
+        value,
+        d_xi * t[0] + alpha * nu[0],
+        d_xi * t[1] + alpha * nu[1],
+    ]
+}
+
+/// ∫ R over every source panel and its mirror seen from `p` (the
+/// frequency-dependent part, wavenumber `k` > 0).
+pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
+    let mut ends = [VertexMemo::default(), VertexMemo::default()];
+    let vertex = |q: [f64; 2]| WaveVertex::new(k, p, q);
+    sources
+        .iter()
+        .map(|source| {
+            let mut out = Influence::ZERO;
+            let halves = [**source, source.mirrored_in_centreplane()];
+            for (half, memo) in halves.iter().zip(&mut ends) {
+                if k * half.length() < SHORT_PANEL {
+                    out.add(wave_panel_quadrature(k, p, half));
+                    continue;
+                }
+                let [va, vb] = memo.ends(half, vertex);
+                out.add(wave_panel(k, p, half, va, vb));
+            }
+            out
+        })
+        .collect()
+}
+
+/// The closed-form wave part of one panel from its end values, split
+/// where it crosses y_Q = y.
+fn wave_panel(k: f64, p: [f64; 2], panel: &Panel, va: WaveVertex, vb: WaveVertex) -> Influence {
+    let l = panel.length();
+    let (xa, xb) = (p[0] - panel.a[0], p[0] - panel.b[0]);
+    if xa * xb < 0.0 {
+        let t = xa / (xa - xb);
+        let c = panel.point(t);
+        let vc = WaveVertex::new(k, p, c);
+        let mut out = Influence::ZERO;
+        for (ell, v0, v1, x) in [(t * l, va, vc, xa), ((1.0 - t) * l, vc, vb, xb)] {
+            if ell > 1e-12 * l {
+                out.add(wave_segment(k, ell, v0, v1, x.signum()));
+            }
+        }
+        return out;
+    }
+    let s = if xa + xb < 0.0 { -1.0 } else { 1.0 };
+    wave_segment(k, l, va, vb, s)
+}
+
+/// ∫ R ds over a straight segment of length `ell` on one side (`s`) of
+/// the field point, between end values `v0`, `v1`.
+fn wave_segment(k: f64, ell: f64, v0: WaveVertex, v1: WaveVertex, s: f64) -> Influence {
+    // ℓ/Δw once; ℓ/Δw̄ is its conjugate (ℓ real).
+    let scale = ell / (v1.w - v0.w);
+    let int_g = (v1.g_integral - v0.g_integral) * scale;
+    let int_f = (v1.f_integral - v0.f_integral) * scale;
+    let int_e = (v1.wave - v0.wave) * scale.conj();
+    let two_pi = 2.0 * std::f64::consts::PI;
+    // 2πi ∫ e^{w̄} and its K multiple.
+    let wave = Complex64::new(-two_pi * int_e.im, two_pi * int_e.re);
+    Influence {
+        value: Complex64::new(2.0 * k.ln() * ell - 2.0 * int_g.re, 0.0) + wave,
+        d_dy: s * (Complex64::new(2.0 * k * int_f.im, 0.0) + two_pi * k * int_e),
+        d_dz: Complex64::new(-2.0 * k * int_f.re, 0.0) + k * wave,
+    }
+}
+
+/// ∫ R over one panel by Gauss quadrature (short panels).
+fn wave_panel_quadrature(k: f64, p: [f64; 2], panel: &Panel) -> Influence {
+    let l = panel.length();
+    let mut out = Influence::ZERO;
+    for &(t, wt) in gauss_rule(k, p, panel) {
+        let r = regular_part(k, p, panel.point(t));
+        out.value += wt * l * r.value;
+        out.d_dy += wt * l * r.d_dy;
+        out.d_dz += wt * l * r.d_dz;
+    }
+    out
+}
+
+/// Gauss rule for the regular part over `panel` seen from `p`: R is
+/// smooth except near the image point (where its gradient is
+/// logarithmically singular) and oscillates on the scale 1/K.
+fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
+    let l = panel.length();
+    let m = panel.midpoint();
+    // Distance to the panel's free-surface image (R's singular point).
+    let d = (p[0] - m[0]).hypot(p[1] + m[1]);
+    if d > 4.0 * l && k * l < 0.5 {
+        &GAUSS2
+    } else if d > 1.5 * l && k * l < 1.0 {
+        &GAUSS4
+    } else {
+        &GAUSS8
+    }
+}
+
+/// The end values of the wave-part antiderivatives at one vertex Q seen
+/// from P.
+#[derive(Debug, Clone, Copy)]
+struct WaveVertex {
+    /// w = K(z + z_Q + i|y − y_Q|).
+    w: Complex64,
+    /// G(w) = e^w E1(w) + (1 + w) ln w − w.
+    g_integral: Complex64,
+    /// F(w) = e^w E1(w) + ln w.
+    f_integral: Complex64,
+    /// e^{w̄}.
+    wave: Complex64,
+}
+
+impl WaveVertex {
+    fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> WaveVertex {
+        let w = Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs());
+        let terms = WaveTerms::new(w);
+        WaveVertex {
+            w,
+            g_integral: terms.g_integral,
+            f_integral: terms.f_integral,
+            wave: terms.wave,
+        }
+    }
+}
+
+/// The last two vertices evaluated for one chain of panels: consecutive
+/// panels (and their mirror images, which run the other way) share an end.
+struct VertexMemo<T> {
+    last: [Option<([f64; 2], T)>; 2],
+}
+
+impl<T> Default for VertexMemo<T> {
+    fn default() -> Self {
+        Self { last: [None, None] }
+    }
+}
+
+impl<T: Copy> VertexMemo<T> {
+    /// The values at both ends of `panel`, evaluating `f` only at ends not
+    /// met on the previous panel.
+    fn ends(&mut self, panel: &Panel, f: impl Fn([f64; 2]) -> T) -> [T; 2] {
+        let known = |q: [f64; 2]| {
+            self.last
+                .iter()
+                .flatten()
+                .find(|(v, _)| *v == q)
+                .map(|(_, value)| *value)
+        };
+        let a = known(panel.a).unwrap_or_else(|| f(panel.a));
+        let b = known(panel.b).unwrap_or_else(|| f(panel.b));
+        self.last = [Some((panel.a, a)), Some((panel.b, b))];
+        [a, b]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: ∫ R by 8-point Gauss on 2 × 256 pieces graded as (i/n)⁴
+    /// towards the point of the panel nearest the image of P (R's only
+    /// singular point, where its gradient is logarithmic).
+    fn wave_reference(k: f64, p: [f64; 2], panel: &Panel) -> Influence {
+        let n = 256;
+        let mut out = Influence::ZERO;
+        for half in [*panel, panel.mirrored_in_centreplane()] {
+            let (l, t) = (half.length(), half.tangent());
+            let image = [p[0] - half.a[0], -p[1] - half.a[1]];
+            let nearest = ((image[0] * t[0] + image[1] * t[1]) / l).clamp(0.0, 1.0);
+            for (from, to) in [(nearest, 0.0), (nearest, 1.0)] {
+                for i in 0..n {
+                    let s0 = from + (to - from) * (i as f64 / n as f64).powi(4);
+                    let s1 = from + (to - from) * ((i + 1) as f64 / n as f64).powi(4);
+                    let piece = Panel {
+                        a: half.point(s0),
+                        b: half.point(s1),
+                    };
+                    let lp = piece.length();
+                    for &(u, wt) in &GAUSS8 {
+                        let r = regular_part(k, p, piece.point(u));
+                        out.value += wt * lp * r.value;
+                        out.d_dy += wt * lp * r.d_dy;
+                        out.d_dz += wt * lp * r.d_dz;
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn close(a: Influence, b: Influence, tol: f64) -> bool {
+        let scale = a
+            .value
+            .norm()
+            .max(a.d_dy.norm())
+            .max(a.d_dz.norm())
+            .max(1.0);
+        (a.value - b.value).norm() < tol * scale
+            && (a.d_dy - b.d_dy).norm() < tol * scale
+            && (a.d_dz - b.d_dz).norm() < tol * scale
+    }
+
+    #[test]
+    fn wave_part_closed_form_matches_fine_quadrature() {
+        // Body, lid and crossing panels, near and far, short and long
+        // against the wave; field points on the body, on the lid.
+        let panels = [
+            Panel {
+                a: [0.0, -2.0],
+                b: [1.0, -2.0],
+            },
+            Panel {
+                a: [3.0, -1.0],
+                b: [3.0, 0.0],
+            },
+            Panel {
+                a: [2.0, -1.5],
+                b: [3.0, -1.0],
+            },
+            Panel {
+                a: [0.0, 0.0],
+                b: [0.5, 0.0],
+            },
+            Panel {
+                a: [2.5, 0.0],
+                b: [3.0, 0.0],
+            },
+        ];
+        let points = [
+            [0.5, -2.0],
+            [3.0, -0.5],
+            [0.25, 0.0],
+            [2.9, -0.05],
+            [1.7, -1.2],
+        ];
+        for k in [0.05, 0.4, 2.0, 9.0] {
+            for p in points {
+                for panel in &panels {
+                    if k * panel.length() < SHORT_PANEL {
+                        continue;
+                    }
+                    let row = wave_row(k, p, &[panel]);
+                    let reference = wave_reference(k, p, panel);
+                    assert!(
+                        close(row[0], reference, 1e-9),
+                        "k {k}, p {p:?}, {panel:?}: {:?} vs {reference:?}",
+                        row[0]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn logarithmic_row_matches_the_per_panel_closed_form() {
+        let chain = [
+            Panel {
+                a: [0.0, -2.0],
+                b: [1.5, -2.0],
+            },
+            Panel {
+                a: [1.5, -2.0],
+                b: [3.0, -1.0],
+            },
+            Panel {
+                a: [3.0, -1.0],
+                b: [3.0, 0.0],
+            },
+        ];
+        let sources: Vec<&Panel> = chain.iter().collect();
+        for (own, p) in [
+            (Some(1), chain[1].midpoint()),
+            (None, [0.7, -0.3]),
+            (None, [2.0, 0.0]),
+        ] {
+            for finite in [true, false] {
+                let row = logarithmic_row(finite, p, &sources, own);
+                let sign = if finite { 1.0 } else { -1.0 };
+                for (j, panel) in chain.iter().enumerate() {
+                    let mut expected = [0.0; 3];
+                    for (h, half) in [*panel, panel.mirrored_in_centreplane()].iter().enumerate() {
+                        let d = half.log_integral(p, h == 0 && own == Some(j));
+                        let r = half.mirrored_in_free_surface().log_integral(p, false);
+                        expected[0] += d.value + sign * r.value;
+                        expected[1] += d.d_dy + sign * r.d_dy;
+                        expected[2] += d.d_dz + sign * r.d_dz;
+                    }
+                    for c in 0..3 {
+                        assert!(
+                            (row[j][c] - expected[c]).abs() < 1e-13 * expected[c].abs().max(1.0),
+                            "{p:?} panel {j} component {c}: {} vs {}",
+                            row[j][c],
+                            expected[c]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
