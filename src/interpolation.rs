@@ -16,54 +16,153 @@ impl Pchip {
     /// Interpolant through at least one point (a single point gives a
     /// constant). `x` must be strictly increasing and as long as `y`.
     pub fn new(x: Vec<f64>, y: Vec<f64>) -> Pchip {
-        let n = x.len();
-        let mut slope = vec![0.0; n];
-        if n >= 2 {
-            let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
-            let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
-            for i in 1..n - 1 {
-                if d[i - 1] * d[i] > 0.0 {
-                    let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
-                    slope[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
-                }
-            }
-            slope[0] = end_slope(
-                h[0],
-                h.get(1).copied().unwrap_or(h[0]),
-                d[0],
-                d.get(1).copied().unwrap_or(d[0]),
-            );
-            slope[n - 1] = end_slope(
-                h[n - 2],
-                if n > 2 { h[n - 3] } else { h[n - 2] },
-                d[n - 2],
-                if n > 2 { d[n - 3] } else { d[n - 2] },
-            );
-        }
+        let slope = pchip_slopes(&x, &y);
         Pchip { x, y, slope }
     }
 
     /// Value at `t`; outside the data the end values are held constant.
     pub fn at(&self, t: f64) -> f64 {
-        let n = self.x.len();
-        if n == 1 || t <= self.x[0] {
-            return self.y[0];
+        self.evaluate(&HermiteWeights::new(&self.x, t))
+    }
+
+    /// The Hermite weights of `t` on this interpolant's knots.
+    pub fn weights_at(&self, t: f64) -> HermiteWeights {
+        HermiteWeights::new(&self.x, t)
+    }
+
+    /// Value from the Hermite weights of a point on this interpolant's
+    /// knots (see [`HermiteWeights::new`]): lets many interpolants on the
+    /// same knots share one interval search.
+    pub fn evaluate(&self, h: &HermiteWeights) -> f64 {
+        h.combine(&self.y, &self.slope)
+    }
+}
+
+/// The Fritsch–Butland slopes of the PCHIP through (x_i, y_i).
+pub fn pchip_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let mut slope = vec![0.0; n];
+    if n >= 2 {
+        let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+        let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
+        for i in 1..n - 1 {
+            if d[i - 1] * d[i] > 0.0 {
+                let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
+                slope[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
+            }
         }
-        if t >= self.x[n - 1] {
-            return self.y[n - 1];
-        }
-        let i = self.x.partition_point(|&xi| xi <= t).clamp(1, n - 1) - 1;
-        let h = self.x[i + 1] - self.x[i];
-        let s = (t - self.x[i]) / h;
-        let (h00, h10) = (
-            (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
-            s * (1.0 - s) * (1.0 - s),
+        slope[0] = end_slope(
+            h[0],
+            h.get(1).copied().unwrap_or(h[0]),
+            d[0],
+            d.get(1).copied().unwrap_or(d[0]),
         );
-        let (h01, h11) = (s * s * (3.0 - 2.0 * s), s * s * (s - 1.0));
-        h00 * self.y[i]
-            + h10 * h * self.slope[i]
-            + h01 * self.y[i + 1]
-            + h11 * h * self.slope[i + 1]
+        slope[n - 1] = end_slope(
+            h[n - 2],
+            if n > 2 { h[n - 3] } else { h[n - 2] },
+            d[n - 2],
+            if n > 2 { d[n - 3] } else { d[n - 2] },
+        );
+    }
+    slope
+}
+
+/// A point t in cell [x_i, x_{i+1}] of a knot grid and its cubic Hermite
+/// weights: p(t) = w₀ y_i + w₁ s_i + w₂ y_{i+1} + w₃ s_{i+1} for any
+/// values y and slopes s on those knots (held constant outside the grid).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HermiteWeights {
+    /// Cell index i.
+    pub cell: usize,
+    /// w₀ … w₃.
+    pub weights: [f64; 4],
+}
+
+impl HermiteWeights {
+    /// The weights of `t` on the strictly increasing `knots` (at least one).
+    pub fn new(knots: &[f64], t: f64) -> HermiteWeights {
+        let n = knots.len();
+        if n == 1 || t <= knots[0] {
+            return HermiteWeights {
+                cell: 0,
+                weights: [1.0, 0.0, 0.0, 0.0],
+            };
+        }
+        if t >= knots[n - 1] {
+            return HermiteWeights {
+                cell: n - 2,
+                weights: [0.0, 0.0, 1.0, 0.0],
+            };
+        }
+        let i = knots.partition_point(|&xi| xi <= t).clamp(1, n - 1) - 1;
+        let h = knots[i + 1] - knots[i];
+        let s = (t - knots[i]) / h;
+        HermiteWeights {
+            cell: i,
+            weights: [
+                (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
+                h * s * (1.0 - s) * (1.0 - s),
+                s * s * (3.0 - 2.0 * s),
+                h * s * s * (s - 1.0),
+            ],
+        }
+    }
+
+    /// p(t) for knot values `y` and slopes `slope`.
+    pub fn combine(&self, y: &[f64], slope: &[f64]) -> f64 {
+        let (i, w) = (self.cell, &self.weights);
+        if w[2] == 0.0 && w[3] == 0.0 {
+            return w[0] * y[i] + w[1] * slope[i];
+        }
+        w[0] * y[i] + w[1] * slope[i] + w[2] * y[i + 1] + w[3] * slope[i + 1]
+    }
+}
+
+/// PCHIP interpolation from fixed knots to fixed points: the interval
+/// search and the Hermite weights of every point are done once, so that
+/// each new set of knot values costs its slopes (O(knots)) and four
+/// multiply-adds per point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PchipSampler {
+    knots: Vec<f64>,
+    points: Vec<HermiteWeights>,
+}
+
+impl PchipSampler {
+    /// Sampler from `knots` (strictly increasing, at least one) to `points`.
+    pub fn new(knots: Vec<f64>, points: &[f64]) -> PchipSampler {
+        let points = points
+            .iter()
+            .map(|&t| HermiteWeights::new(&knots, t))
+            .collect();
+        PchipSampler { knots, points }
+    }
+
+    /// The knots.
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The Hermite weights of every point.
+    pub fn points(&self) -> &[HermiteWeights] {
+        &self.points
+    }
+
+    /// The PCHIP through (knots, `values`) at every point, with the slopes
+    /// it used.
+    pub fn sample_with_slopes(&self, values: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let slope = pchip_slopes(&self.knots, values);
+        let sampled = self
+            .points
+            .iter()
+            .map(|h| h.combine(values, &slope))
+            .collect();
+        (sampled, slope)
+    }
+
+    /// The PCHIP through (knots, `values`) at every point.
+    pub fn sample(&self, values: &[f64]) -> Vec<f64> {
+        self.sample_with_slopes(values).0
     }
 }
 
@@ -104,6 +203,33 @@ mod tests {
         for k in 0..=500 {
             let v = p.at(k as f64 / 100.0);
             assert!((-1e-15..=1.0 + 1e-15).contains(&v), "{v}");
+        }
+    }
+
+    #[test]
+    fn sampler_and_shared_weights_equal_direct_evaluation() {
+        let x = vec![0.0, 0.5, 2.0, 3.0, 7.0];
+        let y = vec![1.0, 4.0, -2.0, 0.5, 9.0];
+        let p = Pchip::new(x.clone(), y.clone());
+        let points: Vec<f64> = (0..=90).map(|k| -1.0 + k as f64 * 0.1).collect();
+        let sampled = PchipSampler::new(x.clone(), &points).sample(&y);
+        for (t, v) in points.iter().zip(&sampled) {
+            // The direct Hermite form, independent of HermiteWeights.
+            let direct = if *t <= 0.0 {
+                1.0
+            } else if *t >= 7.0 {
+                9.0
+            } else {
+                let i = x.iter().rposition(|&xi| xi <= *t).unwrap().min(3);
+                let (h, s) = (x[i + 1] - x[i], (t - x[i]) / (x[i + 1] - x[i]));
+                let sl = pchip_slopes(&x, &y);
+                (2.0 * s.powi(3) - 3.0 * s * s + 1.0) * y[i]
+                    + (s.powi(3) - 2.0 * s * s + s) * h * sl[i]
+                    + (-2.0 * s.powi(3) + 3.0 * s * s) * y[i + 1]
+                    + (s.powi(3) - s * s) * h * sl[i + 1]
+            };
+            assert!((v - direct).abs() < 1e-13, "{t}: {v} vs {direct}");
+            assert!((p.at(*t) - v).abs() < 1e-15);
         }
     }
 }

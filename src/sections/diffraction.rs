@@ -63,16 +63,37 @@ pub fn haskind_integral(
 }
 
 /// The panel weights 2 ∂/∂n[e^{kz} cos(k y sin β)] L of the Haskind
-/// integral on `mesh` (reusable for every potential on the same mesh).
+/// integral on `mesh` (reusable for every potential on the same mesh):
+/// w = 2k Re[e^{kz + iky sin β} (n_z + i sin β n_y)] L at each midpoint,
+/// with L n = (Δz, −Δy). Along a contour segment split into equal panels
+/// the midpoints advance by a constant step, so e^{kz + iky sin β} follows
+/// by one multiplication per panel (one exponential per segment).
 pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64) -> Vec<f64> {
     let ks = k * sin_beta;
+    let exponent = |d: [f64; 2]| Complex64::new(k * d[1], ks * d[0]).exp();
+    let mut previous: Option<([f64; 2], Complex64)> = None;
+    let mut step: Option<([f64; 2], Complex64)> = None;
     mesh.body
         .iter()
         .map(|p| {
-            let [y, z] = p.midpoint();
-            let n = p.normal();
-            let (sin, cos) = (ks * y).sin_cos();
-            2.0 * k * (k * z).exp() * (-sin_beta * sin * n[0] + cos * n[1]) * p.length()
+            let m = p.midpoint();
+            let e = match previous {
+                None => exponent(m),
+                Some((pm, pe)) => {
+                    let d = [m[0] - pm[0], m[1] - pm[1]];
+                    let same = step.is_some_and(|(sd, _)| {
+                        let tol = 1e-13 * (d[0].abs() + d[1].abs());
+                        (d[0] - sd[0]).abs() <= tol && (d[1] - sd[1]).abs() <= tol
+                    });
+                    if !same {
+                        step = Some((d, exponent(d)));
+                    }
+                    pe * step.map_or(Complex64::new(1.0, 0.0), |(_, se)| se)
+                }
+            };
+            previous = Some((m, e));
+            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
+            2.0 * k * (e * Complex64::new(-dy, sin_beta * dz)).re
         })
         .collect()
 }
@@ -119,4 +140,34 @@ pub fn beam_sea_heave_excitation(
         diffraction_direct,
         diffraction_haskind,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The recurrence along equal panels against the direct formula
+    /// 2 ∂/∂n[e^{kz} cos(k y sin β)] L at every midpoint: 1e-12.
+    #[test]
+    fn haskind_weights_equal_the_direct_formula() {
+        let shape = SectionShape::new(vec![[0.0, -3.0], [4.0, -3.0], [5.0, -2.0], [5.5, 0.0]]);
+        let mesh = shape.mesh(40, 0);
+        for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
+            let w = haskind_weights(&mesh, k, sin_beta);
+            for (p, w) in mesh.body.iter().zip(&w) {
+                let [y, z] = p.midpoint();
+                let n = p.normal();
+                let ks = k * sin_beta;
+                let direct = 2.0
+                    * k
+                    * (k * z).exp()
+                    * (-sin_beta * (ks * y).sin() * n[0] + (ks * y).cos() * n[1])
+                    * p.length();
+                assert!(
+                    (w - direct).abs() <= 1e-12 * (2.0 * k * p.length()),
+                    "{k}: {w} vs {direct}"
+                );
+            }
+        }
+    }
 }

@@ -20,25 +20,29 @@ use num_complex::Complex64;
 /// F(x) for wavenumber `k` and sin β (real: the section is symmetric).
 pub fn froude_krylov_integral(shape: &SectionShape, k: f64, sin_beta: f64) -> f64 {
     let ks = k * sin_beta;
-    shape
-        .points()
-        .windows(2)
-        .map(|w| {
-            let (dy, dz) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
-            if dy == 0.0 {
-                return 0.0;
-            }
-            let c0 = Complex64::new(k * w[0][1], ks * w[0][0]);
-            let d = Complex64::new(k * dz, ks * dy);
+    let points = shape.points();
+    let Some(first) = points.first() else {
+        return 0.0;
+    };
+    // e^{c} at the segment start, advanced by e^{d} along the contour.
+    let mut start = Complex64::new(k * first[1], ks * first[0]).exp();
+    let mut sum = 0.0;
+    for w in points.windows(2) {
+        let (dy, dz) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
+        let d = Complex64::new(k * dz, ks * dy);
+        let step = d.exp();
+        if dy != 0.0 {
             // (e^{c0 + d} − e^{c0})/d = e^{c0} (e^d − 1)/d, by series when small.
-            let ratio = if d.norm() < 1e-4 {
+            let ratio = if d.norm_sqr() < 1e-8 {
                 1.0 + d * (0.5 + d * (1.0 / 6.0 + d / 24.0))
             } else {
-                (d.exp() - 1.0) / d
+                (step - 1.0) / d
             };
-            2.0 * (dy * c0.exp() * ratio).re
-        })
-        .sum()
+            sum += 2.0 * (dy * start * ratio).re;
+        }
+        start *= step;
+    }
+    sum
 }
 
 /// Smith-effect mean depth d̄(k), m.

@@ -21,12 +21,13 @@
 use super::diffraction::{sectional_diffraction_with_phase, speed_moment, Encounter};
 use super::excitation::{froude_krylov_sectional, station_integrals, station_shapes};
 use super::quadrature::HullQuadrature;
-use super::radiation::GeneralizedRadiation;
+use super::radiation::{GeneralizedRadiation, RadiationBasis};
 use super::restoring::restoring;
 use super::sectional::SectionalCoefficients;
 use super::tabulated::TabulatedSections;
 use super::three_d;
 use crate::beam::DryModes;
+use crate::interpolation::{pchip_slopes, PchipSampler};
 use crate::sections::geometry::SectionShape;
 use crate::sections::hull::HullSections;
 use crate::ship::{Condition, Hull};
@@ -149,8 +150,10 @@ pub struct StripModel<'a> {
     pub added_mass_factors: Vec<f64>,
     sections: &'a HullSections,
     table: TabulatedSections,
+    /// PCHIP from the stations to the quadrature points.
+    sampler: PchipSampler,
+    radiation_basis: RadiationBasis,
     shapes: Vec<Option<SectionShape>>,
-    station_x: Vec<f64>,
     length_pp: f64,
     density: f64,
     gravity: f64,
@@ -180,7 +183,10 @@ impl<'a> StripModel<'a> {
             HullQuadrature::new(modes, station_x[0], station_x[station_x.len() - 1], &breaks);
         quadrature.add_probes(modes, cuts);
         let breadth = quadrature.x.iter().map(|&x| table.breadth(x)).collect();
+        let sampler = PchipSampler::new(station_x.clone(), &quadrature.x);
         StripModel {
+            radiation_basis: RadiationBasis::new(&quadrature, &sampler),
+            sampler,
             restoring: restoring(&quadrature, &table, density, gravity),
             breadth,
             added_mass_factors: added_mass_factors.unwrap_or_else(|| vec![1.0; modes.modes.len()]),
@@ -188,7 +194,6 @@ impl<'a> StripModel<'a> {
             sections,
             shapes: station_shapes(hull),
             table,
-            station_x,
             length_pp,
             density,
             gravity,
@@ -267,29 +272,33 @@ impl<'a> StripModel<'a> {
     pub fn sectional_loads(&self, condition: &Condition, omega_wave: f64) -> SectionalLoads {
         let (e, floored) = self.encounter(condition, omega_wave);
         let q = &self.quadrature;
-        let (added_mass, damping) = self.table.profile(&q.x, e.omega_encounter.abs());
+        let (a, b) = self.table.station_values(e.omega_encounter.abs());
         let f = station_integrals(&self.shapes, e.wavenumber, e.heading);
         // One incident phase per quadrature point for both wave forces.
         let phase = e.phase(&q.x);
         SectionalLoads {
             froude_krylov: froude_krylov_sectional(
-                q,
-                &self.station_x,
-                f,
+                &self.sampler,
+                &f,
                 &phase,
                 self.density,
                 self.gravity,
             ),
             diffraction: sectional_diffraction_with_phase(
-                q,
+                &self.sampler,
                 self.sections,
                 &e,
                 &phase,
                 self.density,
                 self.gravity,
             ),
-            added_mass,
-            damping,
+            added_mass: self.sampler.sample(&a),
+            damping: self
+                .sampler
+                .sample(&b)
+                .into_iter()
+                .map(|v| v.max(0.0))
+                .collect(),
             encounter: e,
             encounter_floored: floored,
         }
@@ -299,14 +308,7 @@ impl<'a> StripModel<'a> {
     pub fn generalized(&self, loads: &SectionalLoads) -> FrequencyCoefficients {
         let q = &self.quadrature;
         let e = &loads.encounter;
-        let mut radiation = GeneralizedRadiation::from_profile(
-            q,
-            &loads.added_mass,
-            &loads.damping,
-            e.omega_encounter,
-            e.speed,
-        );
-        three_d::apply(&mut radiation.added_mass, &self.added_mass_factors);
+        let radiation = self.radiation(e.omega_encounter, e.speed);
         let zero = vec![Complex64::new(0.0, 0.0); q.x.len()];
         FrequencyCoefficients {
             omega_wave: e.omega_wave,
@@ -320,11 +322,15 @@ impl<'a> StripModel<'a> {
     }
 
     /// A and B at encounter frequency ω_e and speed U (3-D correction
-    /// applied), without the excitation.
+    /// applied), without the excitation: from the station values of a and
+    /// b through the Hermite basis ([`RadiationBasis`]).
     pub fn radiation(&self, omega_encounter: f64, speed: f64) -> GeneralizedRadiation {
-        let q = &self.quadrature;
-        let (a, b) = self.table.profile(&q.x, omega_encounter.abs());
-        let mut r = GeneralizedRadiation::from_profile(q, &a, &b, omega_encounter, speed);
+        let (a, b) = self.table.station_values(omega_encounter.abs());
+        let knots = self.sampler.knots();
+        let (sa, sb) = (pchip_slopes(knots, &a), pchip_slopes(knots, &b));
+        let mut r = self
+            .radiation_basis
+            .radiation((&a, &sa), (&b, &sb), omega_encounter, speed);
         three_d::apply(&mut r.added_mass, &self.added_mass_factors);
         r
     }

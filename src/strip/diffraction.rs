@@ -18,7 +18,7 @@
 
 use super::excitation::{incident_phase, station_shapes};
 use super::quadrature::HullQuadrature;
-use crate::interpolation::Pchip;
+use crate::interpolation::{Pchip, PchipSampler};
 use crate::sections::hull::HullSections;
 use num_complex::Complex64;
 
@@ -55,13 +55,16 @@ pub fn sectional_diffraction(
     density: f64,
     gravity: f64,
 ) -> Vec<Complex64> {
-    sectional_diffraction_with_phase(q, sections, e, &e.phase(&q.x), density, gravity)
+    let xs: Vec<f64> = sections.stations.iter().map(|s| s.x).collect();
+    let sampler = PchipSampler::new(xs, &q.x);
+    sectional_diffraction_with_phase(&sampler, sections, e, &e.phase(&q.x), density, gravity)
 }
 
 /// [`sectional_diffraction`] with the incident phase at the quadrature
-/// points already computed (shared with the Froude–Krylov force).
+/// points already computed (shared with the Froude–Krylov force) and the
+/// PCHIP `sampler` from the stations to the quadrature points.
 pub fn sectional_diffraction_with_phase(
-    q: &HullQuadrature,
+    sampler: &PchipSampler,
     sections: &HullSections,
     e: &Encounter,
     phase: &[Complex64],
@@ -78,12 +81,12 @@ pub fn sectional_diffraction_with_phase(
     let hi = (lo + 6).min(grid.len());
     let lo = hi.saturating_sub(6);
     let window = &grid[lo..hi];
-    let xs: Vec<f64> = sections.stations.iter().map(|s| s.x).collect();
-    let (mut re, mut im) = (Vec::with_capacity(xs.len()), Vec::with_capacity(xs.len()));
+    let stations = sections.stations.len();
+    let (mut re, mut im) = (Vec::with_capacity(stations), Vec::with_capacity(stations));
     // Stations sharing a contour (a parallel middle body) share I.
     let mut by_shape: Vec<(usize, f64, f64)> = Vec::new();
     let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
-    for s in 0..xs.len() {
+    for s in 0..stations {
         let shape = sections.shape_of(s);
         let (r, i) = match by_shape.iter().find(|(k, _, _)| *k == shape) {
             Some(&(_, r, i)) => (r, i),
@@ -99,11 +102,12 @@ pub fn sectional_diffraction_with_phase(
         re.push(r);
         im.push(i);
     }
-    let (re, im) = (Pchip::new(xs.clone(), re), Pchip::new(xs, im));
+    let (re, im) = (sampler.sample(&re), sampler.sample(&im));
     let factor = density * gravity * e.omega_encounter / e.omega_wave;
-    q.x.iter()
+    re.iter()
+        .zip(&im)
         .zip(phase)
-        .map(|(&x, phase)| factor * phase * Complex64::new(re.at(x), im.at(x)))
+        .map(|((&r, &i), phase)| factor * phase * Complex64::new(r, i))
         .collect()
 }
 

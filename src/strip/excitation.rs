@@ -14,7 +14,7 @@
 //! (PCHIP); the phase factor is applied exactly at the quadrature points.
 
 use super::quadrature::HullQuadrature;
-use crate::interpolation::Pchip;
+use crate::interpolation::PchipSampler;
 use crate::sections::froude_krylov::froude_krylov_integral;
 use crate::sections::geometry::SectionShape;
 use crate::ship::Hull;
@@ -30,20 +30,21 @@ pub fn incident_phase(k: f64, beta: f64, x_mid: f64, xs: &[f64]) -> Vec<Complex6
 
 /// Sectional Froude–Krylov force ρ g F(x) e^{−ik(x − x_mid) cos β} at
 /// the quadrature points, N/m per unit wave amplitude, from F at the
-/// stations `f_stations` (interpolated along the hull with PCHIP) and the
-/// incident phase at the quadrature points ([`incident_phase`]).
+/// stations `f_stations` (interpolated along the hull with PCHIP by
+/// `sampler`, stations → quadrature points) and the incident phase at the
+/// quadrature points ([`incident_phase`]).
 pub fn froude_krylov_sectional(
-    q: &HullQuadrature,
-    station_x: &[f64],
-    f_stations: Vec<f64>,
+    sampler: &PchipSampler,
+    f_stations: &[f64],
     phase: &[Complex64],
     density: f64,
     gravity: f64,
 ) -> Vec<Complex64> {
-    let profile = Pchip::new(station_x.to_vec(), f_stations);
-    q.x.iter()
+    sampler
+        .sample(f_stations)
+        .iter()
         .zip(phase)
-        .map(|(&x, phase)| density * gravity * profile.at(x) * phase)
+        .map(|(f, phase)| density * gravity * f * phase)
         .collect()
 }
 
@@ -81,6 +82,7 @@ pub fn froude_krylov_excitation(
     let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
     let f = station_integrals(&station_shapes(hull), k, beta);
     let phase = incident_phase(k, beta, x_mid, &q.x);
-    let p = froude_krylov_sectional(q, &xs, f, &phase, density, gravity);
+    let sampler = PchipSampler::new(xs, &q.x);
+    let p = froude_krylov_sectional(&sampler, &f, &phase, density, gravity);
     q.generalized_force(&p, &vec![Complex64::new(0.0, 0.0); p.len()])
 }

@@ -7,7 +7,7 @@
 //! [`TabulatedSections::frequency_range`] tells which it does).
 
 use super::sectional::SectionalCoefficients;
-use crate::interpolation::Pchip;
+use crate::interpolation::{Pchip, PchipSampler};
 use crate::sections::hull::HullSections;
 
 /// Interpolated sectional data of one hull.
@@ -50,6 +50,27 @@ impl TabulatedSections {
         self.omega
     }
 
+    /// Station positions x_s, m.
+    pub fn stations(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// a(x_s, ω) and b(x_s, ω) at every station (PCHIP in frequency, one
+    /// interval search shared by all stations; b ≥ 0).
+    pub fn station_values(&self, omega: f64) -> (Vec<f64>, Vec<f64>) {
+        let Some(first) = self.added_mass.first() else {
+            return (Vec::new(), Vec::new());
+        };
+        let h = first.weights_at(omega);
+        (
+            self.added_mass.iter().map(|p| p.evaluate(&h)).collect(),
+            self.damping
+                .iter()
+                .map(|p| p.evaluate(&h).max(0.0))
+                .collect(),
+        )
+    }
+
     fn along_hull(&self, table: &[Pchip], x: f64, omega: f64) -> f64 {
         let values: Vec<f64> = table.iter().map(|p| p.at(omega)).collect();
         Pchip::new(self.x.clone(), values).at(x)
@@ -70,13 +91,11 @@ impl SectionalCoefficients for TabulatedSections {
         (self.x[0], self.x[self.x.len() - 1])
     }
     fn profile(&self, xs: &[f64], omega: f64) -> (Vec<f64>, Vec<f64>) {
-        let at = |table: &[Pchip]| {
-            Pchip::new(self.x.clone(), table.iter().map(|p| p.at(omega)).collect())
-        };
-        let (a, b) = (at(&self.added_mass), at(&self.damping));
+        let (a, b) = self.station_values(omega);
+        let sampler = PchipSampler::new(self.x.clone(), xs);
         (
-            xs.iter().map(|&x| a.at(x)).collect(),
-            xs.iter().map(|&x| b.at(x).max(0.0)).collect(),
+            sampler.sample(&a),
+            sampler.sample(&b).into_iter().map(|v| v.max(0.0)).collect(),
         )
     }
 }

@@ -81,3 +81,39 @@ fn reciprocity_and_passivity_with_computed_sections() {
     // The heave added mass is the integral of the sectional one.
     assert!(zero.added_mass[(0, 0)] > 0.0 && zero.damping[(0, 0)] > 0.0);
 }
+
+/// The strip model's radiation through the Hermite basis of the station
+/// data (per-frequency cost independent of the quadrature size) equals the
+/// direct quadrature sweep of the PCHIP-sampled data, at ±U: 1e-12.
+#[test]
+fn hermite_basis_radiation_equals_the_quadrature_sweep() {
+    use springing::strip::coefficients::StripModel;
+    let ship = Ship::from_toml(SHIP, Path::new("asym.toml")).expect("valid");
+    let modes = DryModes::new(&ship.structure, &ship.analysis).expect("modes");
+    let hull = ship.hull.as_ref().expect("hull");
+    let omega: Vec<f64> = (0..6).map(|i| 0.4 + 0.3 * i as f64).collect();
+    let sections = HullSections::new(
+        hull,
+        &omega,
+        9.81,
+        1000.0,
+        &SectionSolver::default(),
+        &|_, _| {},
+    )
+    .expect("solves");
+    let model = StripModel::new(&modes, hull, &sections, &[40.0], None, 100.0, 1000.0, 9.81);
+    let table = TabulatedSections::new(&sections);
+    for (w, u) in [(0.5, 0.0), (1.1, 5.0), (1.37, -3.0), (2.5, 7.0)] {
+        let basis = model.radiation(w, u);
+        let sweep = GeneralizedRadiation::new(&model.quadrature, &table, w, u);
+        let scale = sweep.added_mass.amax().max(sweep.damping.amax());
+        assert!(
+            (&basis.added_mass - &sweep.added_mass).amax() <= 1e-12 * scale,
+            "{w} {u}"
+        );
+        assert!(
+            (&basis.damping - &sweep.damping).amax() <= 1e-12 * scale,
+            "{w} {u}"
+        );
+    }
+}
