@@ -3,6 +3,7 @@
 //! problems are reported together; good files round-trip their numbers.
 
 mod hull;
+mod rules;
 mod seas;
 
 use springing::error::InputError;

@@ -1,0 +1,355 @@
+//! One case per validation rule of the ship file (issue 7): each case
+//! edits a complete, valid file (box hull, offsets hull, conditions, sea
+//! states, fatigue) so that exactly that rule fails, and checks that the
+//! error names the file, the field path and the rule's expectation.
+//!
+//! The table is the inventory of the rules: a rule added to `src/ship`
+//! without a row here is a missing test (see
+//! `every_expectation_in_the_validator_has_a_case` below, which scans the
+//! validator's messages).
+
+use springing::ship::Ship;
+use std::path::Path;
+
+/// A valid file using every table: box hull, a point mass, per-mode
+/// damping, a frequency grid, a condition, a sea state, fatigue with a
+/// second location. Mass 2.5e6 kg = ρ L B T.
+const BOX: &str = r#"
+[ship]
+name = "rules"
+length_pp = 100.0
+water_density = 1000.0
+gravity = 9.81
+
+[structure]
+x = [0.0, 100.0]
+mass_per_length = [25000.0, 25000.0]
+rotary_inertia_per_length = [56250.0, 56250.0]
+bending_stiffness = [2.0e11, 2.0e11]
+shear_stiffness = [5.0e10, 5.0e10]
+
+[[structure.point_mass]]
+x = 50.0
+mass = 0.0
+rotary_inertia = 0.0
+
+[structure.damping]
+modal_damping_ratio = [0.01, 0.02]
+
+[analysis]
+elements = 40
+flexible_modes = 2
+equilibrium_tolerance = 0.01
+section_frequencies = 16
+
+[analysis.frequencies]
+min = 0.3
+max = 2.0
+count = 20
+
+[hull]
+form = "box"
+beam = 10.0
+draft = 2.5
+stations = 11
+
+[[condition]]
+speed_knots = 5.0
+heading_deg = 180.0
+
+[[sea_state]]
+name = "moderate"
+spectrum = "jonswap"
+significant_height = 2.0
+peak_period = 7.0
+gamma = 3.3
+spreading_exponent = 0
+duration_hours = 3.0
+
+[fatigue]
+section_modulus = 2.0
+stress_concentration = 1.0
+
+[fatigue.sn_curve]
+m = 3.0
+log_a = 12.164
+knee_cycles = 1.0e7
+m_after_knee = 5.0
+
+[[fatigue.location]]
+name = "quarter"
+x = 25.0
+section_modulus = 2.0
+"#;
+
+/// The same ship with an offsets hull (a 10 m × 2.5 m box at three
+/// stations), to reach the station rules.
+fn offsets() -> String {
+    BOX.replace(
+        "form = \"box\"\nbeam = 10.0\ndraft = 2.5\nstations = 11\n",
+        "draft = 2.5\n\
+         [[hull.station]]\nx = 0.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n\
+         [[hull.station]]\nx = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n\
+         [[hull.station]]\nx = 100.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n",
+    )
+}
+
+/// Which valid file a case edits.
+#[derive(Clone, Copy)]
+enum Base {
+    Box,
+    Offsets,
+}
+
+/// One rule: replace `find` (which must occur) by `replace` in the base
+/// file; the error must name `field` and contain `expected`.
+struct Case {
+    base: Base,
+    find: &'static str,
+    replace: &'static str,
+    field: &'static str,
+    expected: &'static str,
+}
+
+const fn case(
+    base: Base,
+    find: &'static str,
+    replace: &'static str,
+    field: &'static str,
+    expected: &'static str,
+) -> Case {
+    Case {
+        base,
+        find,
+        replace,
+        field,
+        expected,
+    }
+}
+
+use Base::{Box as B, Offsets as O};
+
+const CASES: &[Case] = &[
+    // [ship]
+    case(B, "name = \"rules\"", "name = \" \"", "ship.name", "a non-empty name"),
+    case(B, "length_pp = 100.0", "length_pp = -1.0", "ship.length_pp", "a positive length in m"),
+    case(B, "length_pp = 100.0", "length_pp = nan", "ship.length_pp", "a finite number"),
+    case(B, "water_density = 1000.0", "water_density = 100.0", "ship.water_density", "a density in kg/m3 between 500 and 2000"),
+    case(B, "gravity = 9.81", "gravity = 0.5", "ship.gravity", "an acceleration in m/s2 between 1 and 30"),
+    // [structure]
+    case(B, "x = [0.0, 100.0]\nmass", "x = [0.0]\nmass", "structure.x", "at least two stations"),
+    case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [25000.0]", "structure.mass_per_length", "as many values as structure.x"),
+    case(B, "x = [0.0, 100.0]\nmass", "x = [0.0, inf]\nmass", "structure.x[1]", "a finite station position in m from the AP"),
+    case(B, "x = [0.0, 100.0]\nmass", "x = [0.0, 120.0]\nmass", "structure.x[1]", "a station inside [0, length_pp = 100] m"),
+    case(B, "x = [0.0, 100.0]\nmass_per_length = [25000.0, 25000.0]\nrotary_inertia_per_length = [56250.0, 56250.0]\nbending_stiffness = [2.0e11, 2.0e11]\nshear_stiffness = [5.0e10, 5.0e10]",
+        "x = [0.0, 60.0, 50.0]\nmass_per_length = [25000.0, 25000.0, 25000.0]\nrotary_inertia_per_length = [56250.0, 56250.0, 56250.0]\nbending_stiffness = [2.0e11, 2.0e11, 2.0e11]\nshear_stiffness = [5.0e10, 5.0e10, 5.0e10]",
+        "structure.x[2]", "stations non-decreasing"),
+    case(B, "x = [0.0, 100.0]\nmass_per_length = [25000.0, 25000.0]\nrotary_inertia_per_length = [56250.0, 56250.0]\nbending_stiffness = [2.0e11, 2.0e11]\nshear_stiffness = [5.0e10, 5.0e10]",
+        "x = [0.0, 50.0, 50.0, 50.0, 100.0]\nmass_per_length = [25000.0, 25000.0, 25000.0, 25000.0, 25000.0]\nrotary_inertia_per_length = [56250.0, 56250.0, 56250.0, 56250.0, 56250.0]\nbending_stiffness = [2.0e11, 2.0e11, 2.0e11, 2.0e11, 2.0e11]\nshear_stiffness = [5.0e10, 5.0e10, 5.0e10, 5.0e10, 5.0e10]",
+        "structure.x[3]", "at most two equal stations"),
+    case(B, "x = [0.0, 100.0]\nmass", "x = [50.0, 50.0]\nmass", "structure.x", "stations spanning a positive length"),
+    case(B, "bending_stiffness = [2.0e11, 2.0e11]", "bending_stiffness = [2.0e11, 0.0]", "structure.bending_stiffness[1]", "a bending stiffness EI > 0 in N m2"),
+    case(B, "shear_stiffness = [5.0e10, 5.0e10]", "shear_stiffness = [5.0e10, -1.0]", "structure.shear_stiffness[1]", "a shear stiffness kGA > 0 in N"),
+    case(B, "rotary_inertia_per_length = [56250.0, 56250.0]", "rotary_inertia_per_length = [-1.0, 56250.0]", "structure.rotary_inertia_per_length[0]", "a rotary inertia per length >= 0 in kg m"),
+    case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [25000.0, -1.0]", "structure.mass_per_length[1]", "a mass per length >= 0 in kg/m"),
+    case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [0.0, 0.0]", "structure.mass_per_length", "a positive total mass"),
+    case(B, "x = 50.0\nmass = 0.0", "x = 150.0\nmass = 0.0", "structure.point_mass[0].x", "a position inside the structure stations"),
+    case(B, "mass = 0.0", "mass = -5.0", "structure.point_mass[0].mass", "a mass >= 0 in kg"),
+    case(B, "rotary_inertia = 0.0", "rotary_inertia = -5.0", "structure.point_mass[0].rotary_inertia", "a rotary inertia >= 0 in kg m2"),
+    case(B, "modal_damping_ratio = [0.01, 0.02]", "modal_damping_ratio = 1.5", "structure.damping.modal_damping_ratio", "a damping ratio in [0, 1)"),
+    case(B, "modal_damping_ratio = [0.01, 0.02]", "modal_damping_ratio = [0.01]", "structure.damping.modal_damping_ratio", "one ratio per flexible mode"),
+    case(B, "modal_damping_ratio = [0.01, 0.02]", "modal_damping_ratio = [0.01, -0.02]", "structure.damping.modal_damping_ratio[1]", "a damping ratio in [0, 1)"),
+    // Mass balance: the structure must float at the hull's draft.
+    case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [30000.0, 30000.0]", "structure.mass_per_length", "total mass"),
+    case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [35000.0, 15000.0]", "structure.mass_per_length", "x_G ="),
+    // [analysis]
+    case(B, "elements = 40", "elements = 0", "analysis.elements", "a number of elements from 1 to"),
+    case(B, "flexible_modes = 2", "flexible_modes = 0", "analysis.flexible_modes", "a number of flexible modes from 1 to"),
+    case(B, "equilibrium_tolerance = 0.01", "equilibrium_tolerance = 1.5", "analysis.equilibrium_tolerance", "a fraction in (0, 1)"),
+    case(B, "section_frequencies = 16", "section_frequencies = 4", "analysis.section_frequencies", "a number of encounter frequencies from 8 to 2000"),
+    case(B, "min = 0.3", "min = -0.3", "analysis.frequencies.min", "a positive finite frequency in rad/s"),
+    case(B, "max = 2.0", "max = 0.2", "analysis.frequencies.max", "a finite frequency above"),
+    case(B, "count = 20", "count = 1", "analysis.frequencies.count", "a count from 2 to 100000"),
+    // [[condition]]
+    case(B, "speed_knots = 5.0", "speed_knots = 500.0", "condition[0].speed_knots", "a speed within ±100 knots"),
+    case(B, "heading_deg = 180.0", "heading_deg = nan", "condition[0].heading_deg", "a finite number"),
+    case(B, "heading_deg = 180.0", "heading_deg = 1000.0", "condition[0].heading_deg", "a heading in degrees within ±720"),
+    // [hull], parametric
+    case(B, "draft = 2.5", "draft = 0.0", "hull.draft", "a positive finite draft in m"),
+    case(B, "beam = 10.0", "beam = -10.0", "hull.beam", "a positive finite beam in m"),
+    case(B, "stations = 11", "stations = 1", "hull.stations", "a number of stations from 2 to 2000"),
+    case(B, "stations = 11", "stations = 11\n[[hull.station]]\nx = 0.0\noffsets = [[0.0, 0.0], [5.0, 4.0]]", "hull.station", "no [[hull.station]] with a parametric form"),
+    // [hull], offsets
+    case(O, "draft = 2.5", "draft = 2.5\nbeam = 10.0", "hull.beam", "only with form = \"box\" or \"wigley\""),
+    case(O, "draft = 2.5", "draft = 2.5\nstations = 5", "hull.stations", "only with form = \"box\" or \"wigley\""),
+    case(O, "[[hull.station]]\nx = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n[[hull.station]]\nx = 100.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n", "", "hull.station", "at least two stations"),
+    case(O, "x = 100.0\noffsets", "x = 130.0\noffsets", "hull.station[2].x", "a station inside [0, length_pp = 100] m"),
+    case(O, "x = 100.0\noffsets", "x = 40.0\noffsets", "hull.station[2].x", "stations strictly increasing"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 0.0]]", "hull.station[1].offsets", "at least two points"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 0.0], [5.0, nan], [5.0, 4.0]]", "hull.station[1].offsets[1]", "finite numbers"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 0.0], [-5.0, 0.0], [5.0, 4.0]]", "hull.station[1].offsets[1]", "a half-breadth y >= 0"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 1.0], [5.0, 0.0], [5.0, 4.0]]", "hull.station[1].offsets[1]", "z non-decreasing"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [3.0, 0.0], [5.0, 4.0]]", "hull.station[1].offsets[2]", "a contour that does not fold back on itself"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[1.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "hull.station[1].offsets[0]", "the first point on the centreplane"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 2.0]]", "hull.station[1].offsets", "a contour reaching the waterline z = draft = 2.5 m"),
+    case(O, "x = 50.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]\n[[hull.station]]\nx = 100.0\noffsets = [[0.0, 0.0], [5.0, 0.0], [5.0, 4.0]]", "x = 50.0\noffsets = [[0.0, 3.0], [5.0, 4.0]]\n[[hull.station]]\nx = 100.0\noffsets = [[0.0, 3.0], [5.0, 4.0]]", "hull.station", "at least two stations with non-zero immersed area"),
+    case(O, "x = [0.0, 100.0]\nmass", "x = [0.0, 90.0]\nmass", "hull.station[2].x", "a wetted station on the hull girder"),
+    // [[sea_state]]
+    case(B, "name = \"moderate\"", "name = \"\"", "sea_state[0].name", "a non-empty name"),
+    case(B, "significant_height = 2.0", "significant_height = 40.0", "sea_state[0].significant_height", "a significant wave height in m, 0 < Hs <= 30"),
+    case(B, "peak_period = 7.0", "peak_period = 70.0", "sea_state[0].peak_period", "a period in s from 0.5 to 40"),
+    case(B, "peak_period = 7.0", "peak_period = 7.0\nzero_crossing_period = 5.0", "sea_state[0].zero_crossing_period", "either peak_period or zero_crossing_period, not both"),
+    case(B, "peak_period = 7.0", "zero_crossing_period = 5.0", "sea_state[0].zero_crossing_period", "peak_period for jonswap"),
+    case(B, "spectrum = \"jonswap\"\nsignificant_height = 2.0\npeak_period = 7.0\ngamma = 3.3", "spectrum = \"ittc\"\nsignificant_height = 2.0\nzero_crossing_period = 0.1", "sea_state[0].zero_crossing_period", "a period in s from 0.5 to 40"),
+    case(B, "peak_period = 7.0\n", "", "sea_state[0].peak_period", "a peak period in s"),
+    case(B, "spectrum = \"jonswap\"\nsignificant_height = 2.0\npeak_period = 7.0\ngamma = 3.3", "spectrum = \"pierson-moskowitz\"\nsignificant_height = 2.0\npeak_period = 7.0", "sea_state[0].peak_period", "no period: pierson-moskowitz is the one-parameter"),
+    case(B, "spectrum = \"jonswap\"\nsignificant_height = 2.0\npeak_period = 7.0\ngamma = 3.3", "spectrum = \"pierson-moskowitz\"\nsignificant_height = 2.0\nzero_crossing_period = 5.0", "sea_state[0].zero_crossing_period", "no period: pierson-moskowitz is the one-parameter spectrum"),
+    case(B, "gamma = 3.3", "gamma = 20.0", "sea_state[0].gamma", "a peak-enhancement factor from 1 to 10"),
+    case(B, "spectrum = \"jonswap\"", "spectrum = \"ittc\"", "sea_state[0].gamma", "no gamma: it applies to spectrum ="),
+    case(B, "spreading_exponent = 0", "spreading_exponent = 60", "sea_state[0].spreading_exponent", "a spreading exponent s from 0 (long-crested) to 50"),
+    case(B, "duration_hours = 3.0", "duration_hours = 0.0", "sea_state[0].duration_hours", "a duration in hours, 0 < d <= 1e6"),
+    // [fatigue]
+    case(B, "m = 3.0", "m = 30.0", "fatigue.sn_curve.m", "an S-N slope m, 0 < m <= 20"),
+    case(B, "log_a = 12.164", "log_a = -1.0", "fatigue.sn_curve.log_a", "log10 of the S-N constant a"),
+    case(B, "knee_cycles = 1.0e7", "knee_cycles = 0.5", "fatigue.sn_curve.knee_cycles", "a number of cycles at the knee"),
+    case(B, "m_after_knee = 5.0", "m_after_knee = 50.0", "fatigue.sn_curve.m_after_knee", "a slope below the knee, 0 < m <= 40"),
+    case(B, "knee_cycles = 1.0e7\n", "", "fatigue.sn_curve.m_after_knee", "knee_cycles as well"),
+    case(B, "stress_concentration = 1.0", "stress_concentration = 0.0", "fatigue.stress_concentration", "a stress concentration factor, 0 < K <= 20"),
+    case(B, "[fatigue]\nsection_modulus = 2.0", "[fatigue]\nsection_modulus = -2.0", "fatigue.section_modulus", "a section modulus in m3, 0 < Z <= 1e4"),
+    case(B, "x = 25.0", "x = 125.0", "fatigue.location[0].x", "a position on the hull girder"),
+    case(B, "x = 25.0\nsection_modulus = 2.0", "x = 25.0\nsection_modulus = 0.0", "fatigue.location[0].section_modulus", "a section modulus in m3, 0 < Z <= 1e4"),
+    case(B, "name = \"quarter\"", "name = \"\"", "fatigue.location[0].name", "a non-empty name"),
+];
+
+/// Tables that need the hull, in a file without one.
+#[test]
+fn conditions_and_sea_states_need_a_hull() {
+    let text = BOX.replace(
+        "[hull]\nform = \"box\"\nbeam = 10.0\ndraft = 2.5\nstations = 11\n",
+        "",
+    );
+    let msg = Ship::from_toml(&text, Path::new("rules.toml"))
+        .expect_err("needs a hull")
+        .to_string();
+    for needle in [
+        "condition[0]",
+        "a [hull] table: conditions need the hull geometry",
+        "sea_state",
+        "a [hull] table: sea states need the hull geometry",
+    ] {
+        assert!(msg.contains(needle), "{needle} not in: {msg}");
+    }
+}
+
+fn base(b: Base) -> String {
+    match b {
+        Base::Box => BOX.to_string(),
+        Base::Offsets => offsets(),
+    }
+}
+
+#[test]
+fn both_base_files_are_valid() {
+    for b in [Base::Box, Base::Offsets] {
+        Ship::from_toml(&base(b), Path::new("rules.toml")).expect("valid base");
+    }
+}
+
+#[test]
+fn every_rule_names_file_field_and_expectation() {
+    let mut failures = Vec::new();
+    for (i, c) in CASES.iter().enumerate() {
+        let text = base(c.base);
+        assert!(
+            text.contains(c.find),
+            "case {i}: `{}` not in the base file",
+            c.find
+        );
+        let edited = text.replacen(c.find, c.replace, 1);
+        match Ship::from_toml(&edited, Path::new("rules.toml")) {
+            Ok(_) => failures.push(format!("case {i} ({}): accepted", c.field)),
+            Err(e) => {
+                let msg = e.to_string();
+                for needle in ["rules.toml", c.field, c.expected] {
+                    if !msg.contains(needle) {
+                        failures.push(format!("case {i}: `{needle}` not in: {msg}"));
+                    }
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Every expectation text the validator can produce (the string literals
+/// passed as the `expected` argument of its checks, found by scanning the
+/// sources) is exercised by at least one case above, so that a new rule
+/// cannot land without its test.
+#[test]
+fn every_expectation_in_the_validator_has_a_case() {
+    let sources = [
+        include_str!("../../src/ship/validate.rs"),
+        include_str!("../../src/ship/hull.rs"),
+        include_str!("../../src/ship/seas.rs"),
+        include_str!("../../src/ship/frequencies.rs"),
+    ];
+    // Expectations start with one of these words (the validator's style:
+    // "a positive length in m", "at least two stations", ...).
+    let starts = [
+        "a ",
+        "an ",
+        "at ",
+        "as many",
+        "all ",
+        "either ",
+        "finite ",
+        "knee_cycles",
+        "log10",
+        "no ",
+        "one ",
+        "only ",
+        "peak_period for",
+        "stations ",
+        "the first",
+        "z non",
+        "total mass",
+        "x_G",
+    ];
+    // Exempt: not ship-file rules (command-line options, internal).
+    let exempt = [
+        "a [hull] table (see docs/ship-format.md)",
+        "a number of flexible modes from 1 to {MAX_FLEXIBLE_MODES}",
+    ];
+    let covered = |text: &str| {
+        // Compare up to the first format placeholder.
+        let stem = text
+            .split('{')
+            .next()
+            .unwrap_or(text)
+            .trim_end_matches('\\')
+            .trim_end();
+        CASES
+            .iter()
+            .any(|c| c.expected.starts_with(stem) || stem.starts_with(c.expected))
+            || text.contains("hull geometry")
+    };
+    let mut missing = Vec::new();
+    for src in sources {
+        for (k, piece) in src.split('"').enumerate() {
+            // Odd pieces are inside string literals (no escaped quotes in
+            // these messages except \"box\", handled by the stem match).
+            if k % 2 == 1
+                && starts.iter().any(|s| piece.starts_with(s))
+                && !exempt.contains(&piece)
+                && piece.len() > 8
+                && !covered(piece)
+            {
+                missing.push(piece.to_string());
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "validation messages without a case: {missing:#?}"
+    );
+}
