@@ -78,6 +78,22 @@ fn section(c: &mut Criterion) {
     c.bench_function("exp_e1_fast", |b| {
         b.iter(|| springing::sections::e1_table::exp_e1_fast(black_box(Complex64::new(-5.0, 8.0))))
     });
+    // The four closed-form panel-integral terms at 64 points spread over
+    // the part of the quadrant the section solver visits (per point).
+    let points: Vec<Complex64> = (0..64)
+        .map(|i| {
+            let t = i as f64 / 63.0;
+            Complex64::new(-0.3 - 11.0 * t * t, 0.2 + 13.0 * (1.0 - t).powi(3) + 2.0 * t)
+        })
+        .collect();
+    c.bench_function("wave_terms_64_points", |b| {
+        b.iter(|| {
+            points
+                .iter()
+                .map(|&z| springing::sections::e1_table::WaveTerms::new(black_box(z)).g_integral)
+                .sum::<Complex64>()
+        })
+    });
     c.bench_function("exp_e1_fast_cell_corner", |b| {
         b.iter(|| {
             springing::sections::e1_table::exp_e1_fast(black_box(Complex64::new(-1.0625, 1.0625)))

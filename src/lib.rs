@@ -1,8 +1,9 @@
 //! # springing
 //!
 //! Hydroelastic springing analysis of ships: the hull as a Timoshenko beam,
-//! its dry modes, and (in later stages) strip-theory hydrodynamics for every
-//! mode pair with forward speed, the coupled rigid + flexible response,
+//! its dry modes, 2-D section hydrodynamics free of irregular frequencies,
+//! strip theory with forward speed for every mode pair, the coupled rigid +
+//! flexible response (RAOs, wet modes, bending moment and shear), and
 //! irregular-sea statistics and fatigue.
 //!
 //! The pipeline, in dependency order (each module uses only those above it;
@@ -10,12 +11,16 @@
 //!
 //! 1. [`ship`] — ship file (TOML) → validated [`ship::Ship`];
 //! 2. [`beam`] — Timoshenko finite elements → [`beam::DryModes`];
-//! 3. [`sections`] — 2-D section hydrodynamics (in progress: E1, the
-//!    free-surface Green function, plain close-fit heave radiation);
-//! 4. [`report`] — tables, JSON (and later CSV, SVG, `summary.md`).
+//! 3. [`sections`] — 2-D added mass, damping, wave forces per section;
+//! 4. [`strip`] — generalized A_kl, B_kl, C_kl, E_k ([`strip::coefficients::StripModel`]);
+//! 5. [`response`] — coupled solve, wet modes, loads at the cuts;
+//! 6. [`seas`] — spectra, response statistics, fatigue;
+//! 7. [`assessment`] — stages 1–6 for every condition and sea state;
+//! 8. [`report`] — tables, JSON, CSV, SVG, `summary.md`; [`validation`] —
+//!    the reference cases of `springing validate`.
 //!
-//! Conventions (THEORY.md §1) are in [`conventions`] and printed in every
-//! output file.
+//! Cross-cutting: [`error`], [`conventions`] (THEORY.md §1, printed in
+//! every output file), [`quadrature`], [`interpolation`], [`linalg`].
 
 pub mod assessment;
 pub mod beam;

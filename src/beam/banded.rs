@@ -35,7 +35,7 @@ impl SymmetricBanded {
         self.b
     }
 
-    /// A[i][j] (zero outside the band).
+    /// A\[i\]\[j\] (zero outside the band).
     pub fn get(&self, i: usize, j: usize) -> f64 {
         let (i, j) = if i >= j { (i, j) } else { (j, i) };
         if i - j > self.b {
@@ -45,7 +45,7 @@ impl SymmetricBanded {
         }
     }
 
-    /// A[i][j] += v (and A[j][i]); |i − j| must be within the band.
+    /// A\[i\]\[j\] += v (and A\[j\]\[i\]); |i − j| must be within the band.
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         let (i, j) = if i >= j { (i, j) } else { (j, i) };
         debug_assert!(i - j <= self.b);

@@ -11,7 +11,7 @@
 //! - spectral bandwidth ε = √(1 − m₂²/(m₀ m₄)), irregularity γ = m₂/√(m₀m₄);
 //! - expected largest amplitude in a duration T (Rayleigh maxima, N = T/T_z
 //!   cycles; Cartwright & Longuet-Higgins 1956, narrow-band limit):
-//!   E[max] = σ (√(2 ln N) + γ_E / √(2 ln N)), γ_E = 0.5772….
+//!   E\[max\] = σ (√(2 ln N) + γ_E / √(2 ln N)), γ_E = 0.5772….
 
 /// Euler–Mascheroni constant.
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
@@ -167,7 +167,7 @@ impl Statistics {
     }
 }
 
-/// E[max] of N Rayleigh amplitudes with RMS σ of the process:
+/// E\[max\] of N Rayleigh amplitudes with RMS σ of the process:
 /// σ (√(2 ln N) + γ_E/√(2 ln N)) for N > e, else the mean Rayleigh amplitude
 /// σ √(π/2).
 pub fn expected_maximum(rms: f64, cycles: f64) -> f64 {
