@@ -83,7 +83,10 @@ fn section(c: &mut Criterion) {
     let points: Vec<Complex64> = (0..64)
         .map(|i| {
             let t = i as f64 / 63.0;
-            Complex64::new(-0.3 - 11.0 * t * t, 0.2 + 13.0 * (1.0 - t).powi(3) + 2.0 * t)
+            Complex64::new(
+                -0.3 - 11.0 * t * t,
+                0.2 + 13.0 * (1.0 - t).powi(3) + 2.0 * t,
+            )
         })
         .collect();
     c.bench_function("wave_terms_64_points", |b| {
