@@ -40,7 +40,7 @@
 
 use super::e1_table::WaveTerms;
 use super::green::regular_part;
-use super::panel::Panel;
+use super::panel::{LocalCoordinates, Panel};
 use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
 use num_complex::Complex64;
 
@@ -148,15 +148,12 @@ pub fn logarithmic_row(
 /// midpoint (limit from the side the normal points to).
 fn log_panel(p: [f64; 2], panel: &Panel, [ln_a, ln_b]: [f64; 2], on_panel: bool) -> [f64; 3] {
     let l = panel.length();
-    let t = [(panel.b[0] - panel.a[0]) / l, (panel.b[1] - panel.a[1]) / l];
-    let nu = [t[1], -t[0]];
-    let d = [p[0] - panel.a[0], p[1] - panel.a[1]];
-    let xi = d[0] * t[0] + d[1] * t[1];
-    let eta = if on_panel {
-        0.0
-    } else {
-        d[0] * nu[0] + d[1] * nu[1]
-    };
+    let LocalCoordinates {
+        tangent: t,
+        normal: nu,
+        xi,
+        eta,
+    } = panel.local_coordinates(p, on_panel);
     let (u0, u1) = (-xi, l - xi);
     let alpha = (eta * l).atan2(u0 * u1 + eta * eta);
     // u ln r → 0 where r → 0 (only u = 0 can have r = 0).

@@ -20,6 +20,19 @@ pub struct Panel {
     pub b: [f64; 2],
 }
 
+/// A field point in a panel's local frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LocalCoordinates {
+    /// Unit tangent t (a → b).
+    pub tangent: [f64; 2],
+    /// Unit normal ν = (t_z, −t_y).
+    pub normal: [f64; 2],
+    /// ξ = (P − A)·t.
+    pub xi: f64,
+    /// η = (P − A)·ν.
+    pub eta: f64,
+}
+
 /// ∫ ln|P − Q| ds over a panel and its gradient with respect to P.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LogIntegral {
@@ -80,19 +93,34 @@ impl Panel {
         }
     }
 
+    /// Local coordinates of `p`: unit tangent t, normal ν, ξ = (P−A)·t and
+    /// η = (P−A)·ν (0 when `on_panel`, P being the panel's own midpoint).
+    pub fn local_coordinates(&self, p: [f64; 2], on_panel: bool) -> LocalCoordinates {
+        let t = self.tangent();
+        let nu = [t[1], -t[0]];
+        let d = [p[0] - self.a[0], p[1] - self.a[1]];
+        LocalCoordinates {
+            tangent: t,
+            normal: nu,
+            xi: d[0] * t[0] + d[1] * t[1],
+            eta: if on_panel {
+                0.0
+            } else {
+                d[0] * nu[0] + d[1] * nu[1]
+            },
+        }
+    }
+
     /// ∫ ln|P − Q| ds_Q and its P-gradient. `on_panel` must be true when P
     /// is this panel's own midpoint (the limit from the side ν points to).
     pub fn log_integral(&self, p: [f64; 2], on_panel: bool) -> LogIntegral {
         let l = self.length();
-        let t = self.tangent();
-        let nu = [t[1], -t[0]];
-        let d = [p[0] - self.a[0], p[1] - self.a[1]];
-        let xi = d[0] * t[0] + d[1] * t[1];
-        let eta = if on_panel {
-            0.0
-        } else {
-            d[0] * nu[0] + d[1] * nu[1]
-        };
+        let LocalCoordinates {
+            tangent: t,
+            normal: nu,
+            xi,
+            eta,
+        } = self.local_coordinates(p, on_panel);
         let (u0, u1) = (-xi, l - xi);
         let f = |u: f64| {
             let r2 = u * u + eta * eta;

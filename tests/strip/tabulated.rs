@@ -47,14 +47,13 @@ x = 100.0
 offsets = [[0.0, 0.5], [1.0, 3.0], [2.0, 6.0]]
 "#;
 
-#[test]
-fn reciprocity_and_passivity_with_computed_sections() {
+/// The ship, its dry modes and its sections solved at 0.4 … 1.9 rad/s.
+fn solved() -> (Ship, DryModes, HullSections) {
     let ship = Ship::from_toml(SHIP, Path::new("asym.toml")).expect("valid");
     let modes = DryModes::new(&ship.structure, &ship.analysis).expect("modes");
-    let hull = ship.hull.as_ref().expect("hull");
     let omega: Vec<f64> = (0..6).map(|i| 0.4 + 0.3 * i as f64).collect();
     let sections = HullSections::new(
-        hull,
+        ship.hull.as_ref().expect("hull"),
         &omega,
         9.81,
         1000.0,
@@ -62,6 +61,13 @@ fn reciprocity_and_passivity_with_computed_sections() {
         &|_, _| {},
     )
     .expect("solves");
+    (ship, modes, sections)
+}
+
+#[test]
+fn reciprocity_and_passivity_with_computed_sections() {
+    let (ship, modes, sections) = solved();
+    let hull = ship.hull.as_ref().expect("hull");
     let table = TabulatedSections::new(&sections);
     let (x0, x1) = table.extent();
     let stations: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
@@ -88,19 +94,8 @@ fn reciprocity_and_passivity_with_computed_sections() {
 #[test]
 fn hermite_basis_radiation_equals_the_quadrature_sweep() {
     use springing::strip::coefficients::StripModel;
-    let ship = Ship::from_toml(SHIP, Path::new("asym.toml")).expect("valid");
-    let modes = DryModes::new(&ship.structure, &ship.analysis).expect("modes");
+    let (ship, modes, sections) = solved();
     let hull = ship.hull.as_ref().expect("hull");
-    let omega: Vec<f64> = (0..6).map(|i| 0.4 + 0.3 * i as f64).collect();
-    let sections = HullSections::new(
-        hull,
-        &omega,
-        9.81,
-        1000.0,
-        &SectionSolver::default(),
-        &|_, _| {},
-    )
-    .expect("solves");
     let model = StripModel::new(&modes, hull, &sections, &[40.0], None, 100.0, 1000.0, 9.81);
     let table = TabulatedSections::new(&sections);
     for (w, u) in [(0.5, 0.0), (1.1, 5.0), (1.37, -3.0), (2.5, 7.0)] {
