@@ -1,5 +1,7 @@
-//! Fast e^z E1(z) for the free-surface Green function: a Taylor expansion
-//! about the nearest node of a precomputed grid.
+//! Fast e^z E1(z) for the free-surface Green function, and the two
+//! antiderivatives the closed-form panel integrals need
+//! ([`super::influence`]): a Taylor expansion about the nearest node of a
+//! precomputed grid.
 //!
 //! g(z) = e^z E1(z) satisfies g' = g − 1/z, so its Taylor coefficients
 //! about a node w₀ follow from g(w₀) alone:
@@ -8,17 +10,22 @@
 //! g(w₀ + d) = Σ_n c_n dⁿ,   c₀ = g(w₀),   c_n = (c_{n−1} + (−1/w₀)ⁿ) / n
 //! ```
 //!
+//! and the same coefficients integrate once and twice for F = g + ln z and
+//! G = g + (1 + z) ln z − z ([`WaveTerms`]).
+//!
 //! On a square grid of spacing h = 0.125 covering the quadrant
 //! Re z ≤ 0 ≤ Im z up to |Re z|, Im z = [`TABLE_EXTENT`] (where the Green
 //! function needs it), |d| ≤ h/√2 = 0.088 and |w₀| ≥ 1.41 for
-//! |z| ≥ [`TABLE_MIN`], so |d/w₀| ≤ 0.063 and about eight terms reach 1e-12. Elsewhere (small |z|, large
-//! |z|, Re z > 0) the series/continued-fraction/asymptotic evaluation of
-//! [`super::e1`] is used, truncated at 1e-12.
+//! |z| ≥ [`TABLE_MIN`], so |d/w₀| ≤ 0.063 and about eight terms reach
+//! 1e-12. Elsewhere (small |z|, large |z|, Re z > 0) the
+//! series/continued-fraction/asymptotic evaluation of [`super::e1`] is
+//! used, truncated at 1e-12.
 //!
-//! The grid (148 000 values, 2.4 MB, built in ≈ 40 ms) is an immutable
-//! memo of a pure function, built once on first use ([`std::sync::OnceLock`]);
-//! results do not depend on which thread builds it. A test checks the
-//! expansion against [`super::e1::exp_e1`] over the whole quadrant.
+//! The grid (148 000 nodes of g, F, G and e^{w̄₀}, one 64-byte cache line
+//! each: 9.5 MB, built in ≈ 40 ms) is an immutable memo of a pure
+//! function, built once on first use ([`std::sync::OnceLock`]); results do
+//! not depend on which thread builds it. Tests check the expansions
+//! against the direct evaluation over the whole quadrant.
 
 use super::e1::{exp_e1_to, EULER_GAMMA};
 use num_complex::Complex64;
@@ -43,8 +50,9 @@ const RECIPROCALS: [f64; 22] = {
     r
 };
 
-/// The values stored at one grid node w₀.
+/// The values stored at one grid node w₀ (one 64-byte cache line).
 #[derive(Debug, Clone, Copy)]
+#[repr(align(64))]
 struct Node {
     /// g(w₀) = e^{w₀} E1(w₀).
     g: Complex64,
@@ -191,8 +199,13 @@ impl WaveTerms {
         }
         let f_integral = node.f_integral + over_1 * d;
         let g_integral = node.g_integral + node.f_integral * d + over_2 * d * d;
-        // e^{d̄} (|d| ≤ h/√2 = 0.088, so no overflow and full precision).
-        let exp_d = d.conj().exp();
+        // e^{d̄} = Σ d̄ⁿ/n! to n = 8 by Horner (|d| ≤ h/√2 = 0.088: the
+        // first omitted term is below 1e-15).
+        let dc = d.conj();
+        let mut exp_d = Complex64::new(1.0, 0.0);
+        for r in RECIPROCALS[1..=8].iter().rev() {
+            exp_d = Complex64::new(1.0, 0.0) + dc * *r * exp_d;
+        }
         WaveTerms {
             exp_e1: g,
             f_integral,

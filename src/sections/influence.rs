@@ -194,30 +194,40 @@ pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
 /// where it crosses y_Q = y.
 fn wave_panel(k: f64, p: [f64; 2], panel: &Panel, va: WaveVertex, vb: WaveVertex) -> Influence {
     let l = panel.length();
+    let t = [(panel.b[0] - panel.a[0]) / l, (panel.b[1] - panel.a[1]) / l];
     let (xa, xb) = (p[0] - panel.a[0], p[0] - panel.b[0]);
     if xa * xb < 0.0 {
-        let t = xa / (xa - xb);
-        let c = panel.point(t);
+        let u = xa / (xa - xb);
+        let c = panel.point(u);
         let vc = WaveVertex::new(k, p, c);
         let mut out = Influence::ZERO;
-        for (ell, v0, v1, x) in [(t * l, va, vc, xa), ((1.0 - t) * l, vc, vb, xb)] {
+        for (ell, v0, v1, x) in [(u * l, va, vc, xa), ((1.0 - u) * l, vc, vb, xb)] {
             if ell > 1e-12 * l {
-                out.add(wave_segment(k, ell, v0, v1, x.signum()));
+                out.add(wave_segment(k, t, ell, v0, v1, x.signum()));
             }
         }
         return out;
     }
     let s = if xa + xb < 0.0 { -1.0 } else { 1.0 };
-    wave_segment(k, l, va, vb, s)
+    wave_segment(k, t, l, va, vb, s)
 }
 
-/// ∫ R ds over a straight segment of length `ell` on one side (`s`) of
-/// the field point, between end values `v0`, `v1`.
-fn wave_segment(k: f64, ell: f64, v0: WaveVertex, v1: WaveVertex, s: f64) -> Influence {
-    // ℓ/Δw once; ℓ/Δw̄ is its conjugate (ℓ real).
-    let scale = ell / (v1.w - v0.w);
+/// ∫ R ds over a straight segment of length `ell` and unit tangent `t` on
+/// one side (`s`) of the field point, between end values `v0`, `v1`.
+/// Along it dw/ds = K (t_z − i s t_y), so ds/dw = (t_z + i s t_y)/K: the
+/// end differences need no division.
+fn wave_segment(
+    k: f64,
+    t: [f64; 2],
+    ell: f64,
+    v0: WaveVertex,
+    v1: WaveVertex,
+    s: f64,
+) -> Influence {
+    let scale = Complex64::new(t[1] / k, s * t[0] / k);
     let int_g = (v1.g_integral - v0.g_integral) * scale;
     let int_f = (v1.f_integral - v0.f_integral) * scale;
+    // ds/dw̄ is the conjugate.
     let int_e = (v1.wave - v0.wave) * scale.conj();
     let two_pi = 2.0 * std::f64::consts::PI;
     // 2πi ∫ e^{w̄} and its K multiple.
