@@ -273,8 +273,6 @@ fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
 /// from P.
 #[derive(Debug, Clone, Copy)]
 struct WaveVertex {
-    /// w = K(z + z_Q + i|y − y_Q|).
-    w: Complex64,
     /// G(w) = e^w E1(w) + (1 + w) ln w − w.
     g_integral: Complex64,
     /// F(w) = e^w E1(w) + ln w.
@@ -288,7 +286,6 @@ impl WaveVertex {
         let w = Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs());
         let terms = WaveTerms::new(w);
         WaveVertex {
-            w,
             g_integral: terms.g_integral,
             f_integral: terms.f_integral,
             wave: terms.wave,
