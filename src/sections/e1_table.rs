@@ -101,8 +101,10 @@ impl Table {
 
     /// The node nearest `z` (in the quadrant, inside the extent).
     fn nearest(&self, z: Complex64) -> (Complex64, &Node) {
-        let i = ((z.im / SPACING).round() as usize).min(self.nodes - 1);
-        let j = ((-z.re / SPACING).round() as usize).min(self.nodes - 1);
+        // Rounding of non-negative values as ⌊x + ½⌋ (a conversion, not a
+        // libm call).
+        let i = ((z.im / SPACING + 0.5) as usize).min(self.nodes - 1);
+        let j = ((-z.re / SPACING + 0.5) as usize).min(self.nodes - 1);
         let w0 = Complex64::new(-(j as f64) * SPACING, i as f64 * SPACING);
         (w0, &self.values[j * self.nodes + i])
     }
@@ -180,16 +182,20 @@ impl WaveTerms {
         }
         let (w0, node) = table().nearest(z);
         let d = z - w0;
-        // eₙ = cₙ dⁿ = (eₙ₋₁ d + qⁿ)/n with q = −d/w₀: two independent
-        // products per term, and constant reciprocals instead of divisions.
-        let q = -d / w0;
-        let (mut term, mut q_n) = (node.g, Complex64::new(1.0, 0.0));
-        let mut g = term;
-        let mut over_1 = term; // Σ eₙ/(n+1)
-        let mut over_2 = term * 0.5; // Σ eₙ/((n+1)(n+2))
+        // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀, and the terms eₙ = cₙ dⁿ: the
+        // coefficient, mⁿ and dⁿ recurrences are independent of each other
+        // (short dependency chains), with constant reciprocals for 1/n.
+        let m = -w0.conj() * (1.0 / w0.norm_sqr());
+        let (mut c, mut m_n, mut d_n) =
+            (node.g, Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0));
+        let mut g = c;
+        let mut over_1 = c; // Σ eₙ/(n+1)
+        let mut over_2 = c * 0.5; // Σ eₙ/((n+1)(n+2))
         for n in 1..RECIPROCALS.len() - 2 {
-            q_n *= q;
-            term = (term * d + q_n) * RECIPROCALS[n];
+            m_n *= m;
+            d_n *= d;
+            c = (c + m_n) * RECIPROCALS[n];
+            let term = c * d_n;
             g += term;
             over_1 += term * RECIPROCALS[n + 1];
             over_2 += term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
@@ -199,13 +205,15 @@ impl WaveTerms {
         }
         let f_integral = node.f_integral + over_1 * d;
         let g_integral = node.g_integral + node.f_integral * d + over_2 * d * d;
-        // e^{d̄} = Σ d̄ⁿ/n! to n = 8 by Horner (|d| ≤ h/√2 = 0.088: the
-        // first omitted term is below 1e-15).
-        let dc = d.conj();
-        let mut exp_d = Complex64::new(1.0, 0.0);
-        for r in RECIPROCALS[1..=8].iter().rev() {
-            exp_d = Complex64::new(1.0, 0.0) + dc * *r * exp_d;
-        }
+        // e^{d̄} = Σ d̄ⁿ/n! to n = 8 (|d| ≤ h/√2 = 0.088: the first omitted
+        // term is below 1e-15), by Estrin's scheme (short dependency chain).
+        let x = d.conj();
+        let x2 = x * x;
+        let x4 = x2 * x2;
+        let one = Complex64::new(1.0, 0.0);
+        let low = (one + x) + x2 * (0.5 + x * (1.0 / 6.0));
+        let high = (1.0 / 24.0 + x * (1.0 / 120.0)) + x2 * (1.0 / 720.0 + x * (1.0 / 5040.0));
+        let exp_d = low + x4 * (high + x4 * (1.0 / 40320.0));
         WaveTerms {
             exp_e1: g,
             f_integral,
