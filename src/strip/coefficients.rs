@@ -309,15 +309,16 @@ impl<'a> StripModel<'a> {
         let q = &self.quadrature;
         let e = &loads.encounter;
         let radiation = self.radiation(e.omega_encounter, e.speed);
-        let zero = vec![Complex64::new(0.0, 0.0); q.x.len()];
         FrequencyCoefficients {
             omega_wave: e.omega_wave,
             omega_encounter: e.omega_encounter,
             encounter_floored: loads.encounter_floored,
             radiation,
-            froude_krylov: q.generalized_force(&loads.froude_krylov, &zero),
-            diffraction: q
-                .generalized_force(&loads.diffraction, &speed_moment(&loads.diffraction, e)),
+            froude_krylov: q.generalized_force(&loads.froude_krylov, None),
+            diffraction: q.generalized_force(
+                &loads.diffraction,
+                Some(&speed_moment(&loads.diffraction, e)),
+            ),
         }
     }
 

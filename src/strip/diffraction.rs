@@ -120,7 +120,7 @@ pub fn diffraction_excitation(
     gravity: f64,
 ) -> Vec<Complex64> {
     let f = sectional_diffraction(q, sections, e, density, gravity);
-    q.generalized_force(&f, &speed_moment(&f, e))
+    q.generalized_force(&f, Some(&speed_moment(&f, e)))
 }
 
 /// R = (U/(iω_e)) f^D: the ψ' weight of the diffraction load in the weak
@@ -174,5 +174,5 @@ pub fn relative_motion_diffraction_excitation(
     e: &Encounter,
 ) -> Vec<Complex64> {
     let f = relative_motion_sectional_diffraction(q, hull, table, e);
-    q.generalized_force(&f, &speed_moment(&f, e))
+    q.generalized_force(&f, Some(&speed_moment(&f, e)))
 }

@@ -84,5 +84,5 @@ pub fn froude_krylov_excitation(
     let phase = incident_phase(k, beta, x_mid, &q.x);
     let sampler = PchipSampler::new(xs, &q.x);
     let p = froude_krylov_sectional(&sampler, &f, &phase, density, gravity);
-    q.generalized_force(&p, &vec![Complex64::new(0.0, 0.0); p.len()])
+    q.generalized_force(&p, None)
 }

@@ -97,15 +97,23 @@ impl HullQuadrature {
 
     /// Generalized force of a distributed load written in the weak form of
     /// strip theory, F_k = ∫ (ψ_k P + ψ_k' R) dx, from P and R at the
-    /// quadrature points (N/m and N). The physical load it stands for is the
-    /// distributed force P − R' plus the end forces −R(x_A) and +R(x_F)
-    /// (integration by parts); [`crate::response::loads`] sums it that way.
-    pub fn generalized_force(&self, p: &[Complex64], r: &[Complex64]) -> Vec<Complex64> {
+    /// quadrature points (N/m and N; `r` None for R = 0). The physical load
+    /// it stands for is the distributed force P − R' plus the end forces
+    /// −R(x_A) and +R(x_F) (integration by parts);
+    /// [`crate::response::loads`] sums it that way.
+    pub fn generalized_force(&self, p: &[Complex64], r: Option<&[Complex64]>) -> Vec<Complex64> {
         let mut f = vec![Complex64::new(0.0, 0.0); self.modes()];
-        for i in 0..self.x.len() {
-            let (w, psi, dpsi) = (self.weight[i], &self.shape[i], &self.slope[i]);
-            for (k, fk) in f.iter_mut().enumerate() {
-                *fk += w * (psi[k] * p[i] + dpsi[k] * r[i]);
+        for i in 0..self.first_probe() {
+            let (w, psi) = (self.weight[i], &self.shape[i]);
+            let wp = w * p[i];
+            for (fk, psi_k) in f.iter_mut().zip(psi) {
+                *fk += wp * psi_k;
+            }
+            if let Some(r) = r {
+                let wr = w * r[i];
+                for (fk, dpsi_k) in f.iter_mut().zip(&self.slope[i]) {
+                    *fk += wr * dpsi_k;
+                }
             }
         }
         f
