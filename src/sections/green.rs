@@ -62,9 +62,11 @@ pub fn pulsating_source(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
 /// The regular part R = G − ln r − ln r₂ of the source and its gradient:
 /// R = −2 Re[e^w E1(w)] − 2 ln r₂ + 2πi e^{w̄}, with ∂w/∂z = K,
 /// ∂w/∂y = iK sgn X and d/dw [e^w E1(w)] = e^w E1(w) − 1/w, whose −1/w
-/// cancels the gradient of −2 ln r₂. Logarithmically singular only as
-/// P → Q̄ (source on the free surface). e^w E1(w) comes from
-/// [`exp_e1_fast`] (≈1e-12; the panel integrals are accurate to ≈1e-8).
+/// cancels the gradient of −2 ln r₂. R itself is finite everywhere; its
+/// gradient is logarithmically singular as P → Q̄ (source on the free
+/// surface). e^w E1(w) comes from [`exp_e1_fast`] (≈1e-12). The panel
+/// integrals use R in closed form ([`super::influence`]); this pointwise
+/// form serves short panels, quadrature references and tests.
 pub fn regular_part(k: f64, p: [f64; 2], q: [f64; 2]) -> SourcePotential {
     let x = p[0] - q[0];
     let y_image = p[1] + q[1];

@@ -32,8 +32,10 @@
 //! ∂R/∂z = −2K Re[e^w E1] + 2πiK e^{w̄},  ∂R/∂y = s (2K Im[e^w E1] + 2πK e^{w̄})
 //! ```
 //!
-//! Both G and F tend to −γ as w → 0 (source and field point on the free
-//! surface), so lid panels need no special treatment. A panel that crosses
+//! with ℓ/Δw = ds/dw = (t_z + i s t_y)/K for the unit tangent t of the
+//! panel (no division needed). Both G and F tend to −γ as w → 0 (source
+//! and field point on the free surface), so lid panels need no special
+//! treatment. A panel that crosses
 //! y_Q = y is split there. When the panel is short against the wave
 //! (K L below [`SHORT_PANEL`]) the end differences would cancel, and the
 //! panel is integrated by Gauss quadrature of R instead.
