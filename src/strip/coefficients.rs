@@ -273,7 +273,7 @@ impl<'a> StripModel<'a> {
         let (e, floored) = self.encounter(condition, omega_wave);
         let q = &self.quadrature;
         let (a, b) = self.table.station_values(e.omega_encounter.abs());
-        let f = station_integrals(&self.shapes, e.wavenumber, e.heading);
+        let f = self.station_froude_krylov(e.wavenumber, e.heading);
         // One incident phase per quadrature point for both wave forces.
         let phase = e.phase(&q.x);
         SectionalLoads {
@@ -302,6 +302,22 @@ impl<'a> StripModel<'a> {
             encounter: e,
             encounter_floored: floored,
         }
+    }
+
+    /// F(x_s) of every station for wavenumber `k` and heading `beta`,
+    /// each distinct contour integrated once (stations sharing a contour,
+    /// e.g. a parallel middle body, share F).
+    fn station_froude_krylov(&self, k: f64, beta: f64) -> Vec<f64> {
+        let n = self.shapes.len();
+        let distinct = (0..n).map(|s| self.sections.shape_of(s) + 1).max().unwrap_or(0);
+        let mut by_shape: Vec<Option<f64>> = vec![None; distinct];
+        (0..n)
+            .map(|s| {
+                *by_shape[self.sections.shape_of(s)].get_or_insert_with(|| {
+                    station_integrals(std::slice::from_ref(&self.shapes[s]), k, beta)[0]
+                })
+            })
+            .collect()
     }
 
     /// Generalized coefficients from the sectional quantities.
