@@ -49,11 +49,24 @@ pub fn exp_e1_to(z: Complex64, tolerance: f64) -> Complex64 {
     }
     if r >= 40.0 {
         asymptotic(z, tol2)
-    } else if r < 2.0 || r + z.re <= 6.0 {
+    } else if uses_series(z) {
         series(z, tol2) * z.exp()
     } else {
         continued_fraction(z, tol2)
     }
+}
+
+/// Whether [`exp_e1_to`] evaluates `z` (Im z ≥ 0, z ≠ 0) by the power
+/// series E1 = −γ − ln z − Σ (−z)ⁿ/(n n!).
+pub fn uses_series(z: Complex64) -> bool {
+    let r = z.norm();
+    r < 40.0 && (r < 2.0 || r + z.re <= 6.0)
+}
+
+/// E1(z) by the power series with ln z given (`log`, branch chosen by the
+/// caller), truncated at relative size `tolerance`.
+pub fn e1_series_with_log(z: Complex64, log: Complex64, tolerance: f64) -> Complex64 {
+    -EULER_GAMMA - log - series_sum(z, tolerance * tolerance)
 }
 
 /// E1(z) itself (overflows for Re z ≪ 0; prefer [`exp_e1`]).
@@ -67,6 +80,11 @@ fn series(z: Complex64, tol2: f64) -> Complex64 {
     if z.im == 0.0 && z.re < 0.0 {
         log.im = std::f64::consts::PI;
     }
+    -EULER_GAMMA - log - series_sum(z, tol2)
+}
+
+/// Σ_{n≥1} (−z)ⁿ/(n n!) to relative size √`tol2`.
+fn series_sum(z: Complex64, tol2: f64) -> Complex64 {
     let mut sum = Complex64::new(0.0, 0.0);
     let mut power = Complex64::new(1.0, 0.0); // (−z)ⁿ/n!
     for n in 1..200 {
@@ -78,7 +96,7 @@ fn series(z: Complex64, tol2: f64) -> Complex64 {
             break;
         }
     }
-    -EULER_GAMMA - log - sum
+    sum
 }
 
 fn continued_fraction(z: Complex64, tol2: f64) -> Complex64 {

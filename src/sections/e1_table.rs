@@ -27,7 +27,7 @@
 //! not depend on which thread builds it. Tests check the expansions
 //! against the direct evaluation over the whole quadrant.
 
-use super::e1::{exp_e1_to, EULER_GAMMA};
+use super::e1::{e1_series_with_log, exp_e1_to, uses_series, EULER_GAMMA};
 use num_complex::Complex64;
 use std::sync::OnceLock;
 
@@ -225,25 +225,37 @@ impl WaveTerms {
     /// Direct evaluation (series / continued fraction / asymptotic
     /// expansion truncated at `tolerance`, and the elementary functions).
     pub fn direct(z: Complex64, tolerance: f64) -> WaveTerms {
-        let wave = z.conj().exp();
         if z.norm_sqr() == 0.0 {
             let limit = Complex64::new(-EULER_GAMMA, 0.0);
             return WaveTerms {
                 exp_e1: Complex64::new(f64::INFINITY, 0.0),
                 f_integral: limit,
                 g_integral: limit,
-                wave,
+                wave: Complex64::new(1.0, 0.0),
             };
         }
-        let g = exp_e1_to(z, tolerance);
-        // Principal branch, Im ln z = +π on the negative real axis from above.
-        let ln_z = Complex64::new(0.5 * z.norm_sqr().ln(), z.im.atan2(z.re));
+        // Principal branch, Im ln z = +π on the negative real axis (from
+        // above, also for a signed zero).
+        let arg = if z.im == 0.0 && z.re < 0.0 {
+            std::f64::consts::PI
+        } else {
+            z.im.atan2(z.re)
+        };
+        let ln_z = Complex64::new(0.5 * z.norm_sqr().ln(), arg);
+        // One e^z serves g (by the series) and e^{z̄} = conj(e^z); one ln z
+        // serves the series, F and G.
+        let exp_z = z.exp();
+        let g = if uses_series(z) {
+            e1_series_with_log(z, ln_z, tolerance) * exp_z
+        } else {
+            exp_e1_to(z, tolerance)
+        };
         let f_integral = g + ln_z;
         WaveTerms {
             exp_e1: g,
             f_integral,
             g_integral: f_integral + z * ln_z - z,
-            wave,
+            wave: exp_z.conj(),
         }
     }
 
@@ -305,12 +317,43 @@ mod tests {
             }
         }
         assert!(worst < 2e-12, "{worst}");
-        // F and G are the antiderivatives: central differences.
-        let (z, h) = (Complex64::new(-3.3, 2.2), 1e-5);
-        let at = |dz: f64| WaveTerms::new(z + dz);
-        let df = (at(h).f_integral - at(-h).f_integral) / (2.0 * h);
-        let dg = (at(h).g_integral - at(-h).g_integral) / (2.0 * h);
-        assert!((df - at(0.0).exp_e1).norm() < 1e-6 && (dg - at(0.0).f_integral).norm() < 1e-6);
+        // F and G are the antiderivatives: central differences, on the grid
+        // and in the directly evaluated disc (series path).
+        for z in [
+            Complex64::new(-3.3, 2.2),
+            Complex64::new(-0.4, 0.3),
+            Complex64::new(0.2, 0.9),
+        ] {
+            let h = 1e-5;
+            let at = |dz: f64| WaveTerms::new(z + dz);
+            let df = (at(h).f_integral - at(-h).f_integral) / (2.0 * h);
+            let dg = (at(h).g_integral - at(-h).g_integral) / (2.0 * h);
+            assert!(
+                (df - at(0.0).exp_e1).norm() < 1e-6 && (dg - at(0.0).f_integral).norm() < 1e-6,
+                "{z}"
+            );
+        }
+        // The direct path (shared ln z and e^z) against the independent
+        // full-precision e^z E1(z) (checked against a 40-digit table) and
+        // e^{z̄}.
+        for z in [
+            Complex64::new(-0.3, 0.1),
+            Complex64::new(-1.7, 0.4),
+            Complex64::new(-4.0, 1.0),
+            Complex64::new(-9.0, 3.0),
+            Complex64::new(-2.0, 0.0),
+            Complex64::new(-0.5, -0.7),
+        ] {
+            let d = WaveTerms::direct(z, 1e-17);
+            assert!(
+                (d.exp_e1 - exp_e1(z)).norm() < 1e-13 * exp_e1(z).norm(),
+                "{z}"
+            );
+            assert!(
+                (d.wave - z.conj().exp()).norm() < 1e-15 * z.conj().exp().norm(),
+                "{z}"
+            );
+        }
         // Limits at 0 and the conjugate half-plane.
         let zero = WaveTerms::new(Complex64::new(0.0, 0.0));
         assert!((zero.f_integral.re + EULER_GAMMA).abs() < 1e-15);

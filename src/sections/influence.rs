@@ -48,8 +48,9 @@ use num_complex::Complex64;
 
 /// K·L below which a panel's wave part is integrated by quadrature: the
 /// closed form divides end differences by K L, losing ≈ 1e-12/(K L) of
-/// the e^w E1 table accuracy (≈ 1e-10 here).
-pub const SHORT_PANEL: f64 = 0.01;
+/// the e^w E1 accuracy (≤ 1e-9 here; the test below finds < 1e-11 at
+/// K L ≈ 1e-3 against a graded quadrature reference).
+pub const SHORT_PANEL: f64 = 1e-3;
 
 /// ∫ G over a source panel and its centreplane mirror: potential and
 /// gradient at the field point.
@@ -405,7 +406,7 @@ mod tests {
             [2.9, -0.05],
             [1.7, -1.2],
         ];
-        for k in [0.05, 0.4, 2.0, 9.0] {
+        for k in [0.0015, 0.005, 0.05, 0.4, 2.0, 9.0] {
             for p in points {
                 for panel in &panels {
                     if k * panel.length() < SHORT_PANEL {

@@ -309,7 +309,10 @@ impl<'a> StripModel<'a> {
     /// e.g. a parallel middle body, share F).
     fn station_froude_krylov(&self, k: f64, beta: f64) -> Vec<f64> {
         let n = self.shapes.len();
-        let distinct = (0..n).map(|s| self.sections.shape_of(s) + 1).max().unwrap_or(0);
+        let distinct = (0..n)
+            .map(|s| self.sections.shape_of(s) + 1)
+            .max()
+            .unwrap_or(0);
         let mut by_shape: Vec<Option<f64>> = vec![None; distinct];
         (0..n)
             .map(|s| {
