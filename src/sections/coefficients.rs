@@ -166,14 +166,16 @@ impl SectionSolver {
 
 /// The logarithmic influence matrices of the meshes of one section shape,
 /// shared by every frequency (and thread) that uses the same mesh. A mesh
-/// of a given shape is fixed by its body and lid panel counts.
+/// is identified by its panels: panel counts alone are ambiguous (the
+/// coarse mesh of one frequency can have the counts of the refined mesh
+/// of another; tests/sections/hull.rs).
 #[derive(Debug, Default)]
 pub struct RankineCache {
     entries: std::sync::Mutex<Vec<CacheEntry>>,
 }
 
-/// (body panels, lid panels) and the influences of that mesh.
-type CacheEntry = ((usize, usize), std::sync::Arc<RankineInfluence>);
+/// A mesh and its influences.
+type CacheEntry = (SectionMesh, std::sync::Arc<RankineInfluence>);
 
 impl RankineCache {
     fn lock(&self) -> std::sync::MutexGuard<'_, Vec<CacheEntry>> {
@@ -184,17 +186,16 @@ impl RankineCache {
 
     /// The influences of `mesh`, computed on first request.
     pub fn get(&self, mesh: &SectionMesh) -> std::sync::Arc<RankineInfluence> {
-        let key = (mesh.body.len(), mesh.lid.len());
-        if let Some((_, r)) = self.lock().iter().find(|(k, _)| *k == key) {
+        if let Some((_, r)) = self.lock().iter().find(|(m, _)| m == mesh) {
             return r.clone();
         }
         // Computed outside the lock; a concurrent duplicate is identical.
         let r = std::sync::Arc::new(RankineInfluence::new(mesh));
         let mut entries = self.lock();
-        if let Some((_, existing)) = entries.iter().find(|(k, _)| *k == key) {
+        if let Some((_, existing)) = entries.iter().find(|(m, _)| m == mesh) {
             return existing.clone();
         }
-        entries.push((key, r.clone()));
+        entries.push((mesh.clone(), r.clone()));
         r
     }
 }

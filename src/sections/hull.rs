@@ -5,7 +5,7 @@
 
 use super::coefficients::{RankineCache, SectionSolution, SectionSolver};
 use super::diffraction::{haskind_weights, haskind_with_weights};
-use super::geometry::SectionShape;
+use super::geometry::{SectionMesh, SectionShape};
 use super::radiation::Frequency;
 use crate::error::SectionError;
 use crate::ship::Hull;
@@ -177,9 +177,9 @@ impl HullSections {
         sin_beta: f64,
     ) -> Vec<Complex64> {
         let row = &self.solutions[self.shape_of[station]];
-        // Within one station the mesh is fixed by its panel counts (it is a
-        // deterministic function of the shape and the counts).
-        let mut cache: Vec<((usize, usize), Vec<f64>)> = Vec::new();
+        // Weights per distinct mesh, identified by its panels (the counts
+        // alone are ambiguous between a coarse and a refined mesh).
+        let mut cache: Vec<(&SectionMesh, Vec<f64>)> = Vec::new();
         let mut out = Vec::with_capacity(frequencies.len());
         for f in frequencies {
             let Some(s) = &row[f] else {
@@ -191,11 +191,10 @@ impl HullSections {
             let mut value = Complex64::new(0.0, 0.0);
             let single = s.coarse.is_none();
             for (mesh, potential, factor) in pairs {
-                let key = (mesh.body.len(), mesh.lid.len());
-                let pos = match cache.iter().position(|(m, _)| *m == key) {
+                let pos = match cache.iter().position(|(m, _)| *m == mesh) {
                     Some(i) => i,
                     None => {
-                        cache.push((key, haskind_weights(mesh, k, sin_beta)));
+                        cache.push((mesh, haskind_weights(mesh, k, sin_beta)));
                         cache.len() - 1
                     }
                 };

@@ -12,8 +12,8 @@
 //! frequency ([`crate::sections::diffraction::haskind_integral`]). The
 //! sections are solved once per hull on an encounter-frequency grid; I is
 //! evaluated for the condition's k and β at the grid frequencies next to
-//! ω_e and interpolated (PCHIP on a window of 6 grid points, real and
-//! imaginary parts), then along the hull. For pitch ψ = −x this is the
+//! ω_e and interpolated (PCHIP on the 4 grid points that determine it, real
+//! and imaginary parts), then along the hull. For pitch ψ = −x this is the
 //! STF diffraction moment with its (x + U/(iω)) factor.
 
 use super::excitation::{incident_phase, station_shapes};
@@ -76,10 +76,14 @@ pub fn sectional_diffraction_with_phase(
     // Sections are solved at |ω_e|; at negative ω_e the contour potential
     // (and so I) is the complex conjugate of the one at |ω_e|.
     let w_abs = e.omega_encounter.abs();
+    // PCHIP on the cell [j − 1, j] uses the slopes at its ends, which
+    // depend only on their neighbours: the 4 points j − 2 … j + 1 give the
+    // same value as the whole grid (also at the grid ends, where the
+    // one-sided end slope uses the first three points).
     let j = grid.partition_point(|&w| w < w_abs);
-    let lo = j.saturating_sub(3);
-    let hi = (lo + 6).min(grid.len());
-    let lo = hi.saturating_sub(6);
+    let lo = j.saturating_sub(2);
+    let hi = (lo + 4).min(grid.len());
+    let lo = hi.saturating_sub(4);
     let window = &grid[lo..hi];
     let stations = sections.stations.len();
     let (mut re, mut im) = (Vec::with_capacity(stations), Vec::with_capacity(stations));

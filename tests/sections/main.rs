@@ -4,6 +4,7 @@ mod support;
 
 mod diffraction;
 mod e1;
+mod hull;
 mod irregular;
 mod multipole;
 mod radiation;

@@ -1,0 +1,107 @@
+//! The hull sweep (`HullSections`) reuses work across frequencies: the
+//! logarithmic influences of each mesh (`RankineCache`) and, in the strip
+//! stage, the Haskind panel weights of each mesh. A mesh is identified by
+//! its panels, not by its panel counts: a coarse mesh of one frequency can
+//! have the same counts as the refined mesh of another (here: the
+//! 1000-footer's sections up to ω²B/2g = 40, where the wave-resolution
+//! rule raises the panel count through a factor of 8). Reference: every
+//! station and frequency solved independently, without any cache — equal
+//! to 1e-12.
+
+use springing::sections::coefficients::SectionSolver;
+use springing::sections::diffraction::haskind_integral;
+use springing::sections::geometry::SectionShape;
+use springing::sections::hull::HullSections;
+use springing::sections::radiation::Frequency;
+use springing::ship::Ship;
+use std::path::Path;
+
+fn great_lakes() -> (Ship, Vec<f64>) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft-ballast.toml");
+    let ship = Ship::from_file(&path).expect("shipped file");
+    let grid = springing::assessment::section_grid(0.05, 4.95, 32);
+    (ship, grid)
+}
+
+#[test]
+fn cached_hull_sweep_equals_independent_solves() {
+    let (ship, grid) = great_lakes();
+    let hull = ship.hull.as_ref().expect("hull");
+    let solver = SectionSolver::default();
+    let sections = HullSections::new(
+        hull,
+        &grid,
+        ship.gravity,
+        ship.water_density,
+        &solver,
+        &|_, _| {},
+    )
+    .expect("solves");
+    // The midship station and a bow station (different meshes).
+    for s in [3, hull.stations.len() / 2] {
+        let shape = SectionShape::new(hull.stations[s].contour.clone());
+        for (f, &omega) in grid.iter().enumerate() {
+            let alone = solver
+                .heave(
+                    &shape,
+                    Frequency::Finite(omega),
+                    ship.gravity,
+                    ship.water_density,
+                )
+                .expect("solves");
+            let swept = &sections.stations[s];
+            let scale = alone.added_mass.abs().max(1.0);
+            assert!(
+                (swept.added_mass[f] - alone.added_mass).abs() <= 1e-12 * scale,
+                "station {s}, ω = {omega}: a {} vs {}",
+                swept.added_mass[f],
+                alone.added_mass
+            );
+            assert!(
+                (swept.damping[f] - alone.damping).abs() <= 1e-12 * scale * omega,
+                "station {s}, ω = {omega}: b {} vs {}",
+                swept.damping[f],
+                alone.damping
+            );
+        }
+    }
+}
+
+#[test]
+fn haskind_window_equals_the_integral_on_each_mesh() {
+    let (ship, grid) = great_lakes();
+    let hull = ship.hull.as_ref().expect("hull");
+    let solver = SectionSolver::default();
+    let sections = HullSections::new(
+        hull,
+        &grid,
+        ship.gravity,
+        ship.water_density,
+        &solver,
+        &|_, _| {},
+    )
+    .expect("solves");
+    let shape_of = |s: usize| SectionShape::new(hull.stations[s].contour.clone());
+    for s in [3, hull.stations.len() / 2] {
+        let shape = shape_of(s);
+        let (k, sin_beta) = (0.5, 0.3);
+        // The whole grid in one window: every mesh of the sweep meets in one cache.
+        let window = sections.haskind_window(s, 0..grid.len(), k, sin_beta);
+        for (f, &omega) in grid.iter().enumerate() {
+            let solution = solver
+                .heave_solutions(
+                    &shape,
+                    Frequency::Finite(omega),
+                    ship.gravity,
+                    ship.water_density,
+                )
+                .expect("solves");
+            let expected = solution.combine(|r, m| haskind_integral(m, &r.potential, k, sin_beta));
+            assert!(
+                (window[f] - expected).norm() <= 1e-10 * expected.norm().max(1e-30),
+                "station {s}, ω = {omega}: {} vs {expected}",
+                window[f]
+            );
+        }
+    }
+}
