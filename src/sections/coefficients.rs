@@ -127,14 +127,16 @@ impl SectionSolver {
         density: f64,
         cache: Option<&RankineCache>,
     ) -> Result<SectionSolution, SectionError> {
-        let coarse_mesh = shape.mesh(
+        let request = (
             self.coarse_panels(shape, frequency, gravity),
             self.coarse_lid_panels(shape, frequency, gravity),
         );
+        let coarse_mesh = shape.mesh(request.0, request.1);
         let fine_mesh = coarse_mesh.refined();
         let finite = matches!(frequency, Frequency::Finite(_));
-        let logs = |mesh: &SectionMesh| cache.filter(|_| finite).map(|c| c.get(mesh));
-        let fine_logs = logs(&fine_mesh);
+        let logs =
+            |key: MeshKey, mesh: &SectionMesh| cache.filter(|_| finite).map(|c| c.get(key, mesh));
+        let fine_logs = logs(MeshKey::fine(request), &fine_mesh);
         let fine = HeaveRadiation::with_rankine(
             &fine_mesh,
             frequency,
@@ -143,7 +145,7 @@ impl SectionSolver {
             fine_logs.as_deref(),
         )?;
         let coarse = if self.extrapolate {
-            let coarse_logs = logs(&coarse_mesh);
+            let coarse_logs = logs(MeshKey::coarse(request), &coarse_mesh);
             Some((
                 HeaveRadiation::with_rankine(
                     &coarse_mesh,
@@ -160,22 +162,52 @@ impl SectionSolver {
         Ok(SectionSolution {
             fine: (fine, fine_mesh),
             coarse,
+            request,
         })
     }
 }
 
+/// What fixes a mesh of a given shape: the requested coarse body and lid
+/// panel counts and whether it is the refined (fine) mesh of the pair.
+/// (The panel counts of the built mesh alone are ambiguous: the coarse
+/// mesh of one frequency can have the counts of the refined mesh of
+/// another; tests/sections/hull.rs.)
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MeshKey {
+    /// Requested coarse (body, lid) panel counts.
+    pub request: (usize, usize),
+    /// The refined mesh of the pair.
+    pub refined: bool,
+}
+
+impl MeshKey {
+    /// The fine mesh of `request`.
+    pub fn fine(request: (usize, usize)) -> MeshKey {
+        MeshKey {
+            request,
+            refined: true,
+        }
+    }
+
+    /// The coarse mesh of `request`.
+    pub fn coarse(request: (usize, usize)) -> MeshKey {
+        MeshKey {
+            request,
+            refined: false,
+        }
+    }
+}
+
 /// The logarithmic influence matrices of the meshes of one section shape,
-/// shared by every frequency (and thread) that uses the same mesh. A mesh
-/// is identified by its panels: panel counts alone are ambiguous (the
-/// coarse mesh of one frequency can have the counts of the refined mesh
-/// of another; tests/sections/hull.rs).
+/// shared by every frequency (and thread) that uses the same mesh,
+/// identified by its [`MeshKey`].
 #[derive(Debug, Default)]
 pub struct RankineCache {
     entries: std::sync::Mutex<Vec<CacheEntry>>,
 }
 
-/// A mesh and its influences.
-type CacheEntry = (SectionMesh, std::sync::Arc<RankineInfluence>);
+/// A mesh key and the influences of that mesh.
+type CacheEntry = (MeshKey, std::sync::Arc<RankineInfluence>);
 
 impl RankineCache {
     fn lock(&self) -> std::sync::MutexGuard<'_, Vec<CacheEntry>> {
@@ -184,18 +216,19 @@ impl RankineCache {
         self.entries.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    /// The influences of `mesh`, computed on first request.
-    pub fn get(&self, mesh: &SectionMesh) -> std::sync::Arc<RankineInfluence> {
-        if let Some((_, r)) = self.lock().iter().find(|(m, _)| m == mesh) {
+    /// The influences of `mesh` (whose key is `key`), computed on first
+    /// request.
+    pub fn get(&self, key: MeshKey, mesh: &SectionMesh) -> std::sync::Arc<RankineInfluence> {
+        if let Some((_, r)) = self.lock().iter().find(|(k, _)| *k == key) {
             return r.clone();
         }
         // Computed outside the lock; a concurrent duplicate is identical.
         let r = std::sync::Arc::new(RankineInfluence::new(mesh));
         let mut entries = self.lock();
-        if let Some((_, existing)) = entries.iter().find(|(m, _)| m == mesh) {
+        if let Some((_, existing)) = entries.iter().find(|(k, _)| *k == key) {
             return existing.clone();
         }
-        entries.push((mesh.clone(), r.clone()));
+        entries.push((key, r.clone()));
         r
     }
 }
@@ -207,6 +240,9 @@ pub struct SectionSolution {
     pub fine: (HeaveRadiation, SectionMesh),
     /// Coarse mesh and its solution (None without extrapolation).
     pub coarse: Option<(HeaveRadiation, SectionMesh)>,
+    /// The requested coarse (body, lid) panel counts that built both
+    /// meshes (see [`MeshKey`]).
+    pub request: (usize, usize),
 }
 
 impl SectionSolution {

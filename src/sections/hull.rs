@@ -3,9 +3,9 @@
 //! (rayon); results do not depend on the thread count (each pair is
 //! computed by the same sequential code).
 
-use super::coefficients::{RankineCache, SectionSolution, SectionSolver};
+use super::coefficients::{MeshKey, RankineCache, SectionSolution, SectionSolver};
 use super::diffraction::{haskind_weights, haskind_with_weights};
-use super::geometry::{SectionMesh, SectionShape};
+use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
 use crate::ship::Hull;
@@ -177,24 +177,33 @@ impl HullSections {
         sin_beta: f64,
     ) -> Vec<Complex64> {
         let row = &self.solutions[self.shape_of[station]];
-        // Weights per distinct mesh, identified by its panels (the counts
+        // Weights per distinct mesh, identified by its key (the panel counts
         // alone are ambiguous between a coarse and a refined mesh).
-        let mut cache: Vec<(&SectionMesh, Vec<f64>)> = Vec::new();
+        let mut cache: Vec<(MeshKey, Vec<f64>)> = Vec::new();
         let mut out = Vec::with_capacity(frequencies.len());
         for f in frequencies {
             let Some(s) = &row[f] else {
                 out.push(Complex64::new(0.0, 0.0));
                 continue;
             };
-            let pairs = std::iter::once((&s.fine.1, &s.fine.0.potential, 2.0_f64))
-                .chain(s.coarse.as_ref().map(|(r, m)| (m, &r.potential, -1.0)));
+            let pairs = std::iter::once((
+                MeshKey::fine(s.request),
+                &s.fine.1,
+                &s.fine.0.potential,
+                2.0_f64,
+            ))
+            .chain(
+                s.coarse
+                    .as_ref()
+                    .map(|(r, m)| (MeshKey::coarse(s.request), m, &r.potential, -1.0)),
+            );
             let mut value = Complex64::new(0.0, 0.0);
             let single = s.coarse.is_none();
-            for (mesh, potential, factor) in pairs {
-                let pos = match cache.iter().position(|(m, _)| *m == mesh) {
+            for (key, mesh, potential, factor) in pairs {
+                let pos = match cache.iter().position(|(m, _)| *m == key) {
                     Some(i) => i,
                     None => {
-                        cache.push((mesh, haskind_weights(mesh, k, sin_beta)));
+                        cache.push((key, haskind_weights(mesh, k, sin_beta)));
                         cache.len() - 1
                     }
                 };
