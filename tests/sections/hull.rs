@@ -16,27 +16,29 @@ use springing::sections::radiation::Frequency;
 use springing::ship::Ship;
 use std::path::Path;
 
-fn great_lakes() -> (Ship, Vec<f64>) {
+/// The ballast 1000-footer, its section grid up to ω²B/2g = 40, and its
+/// sections solved by the cached hull sweep.
+fn great_lakes() -> (Ship, Vec<f64>, HullSections) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft-ballast.toml");
     let ship = Ship::from_file(&path).expect("shipped file");
     let grid = springing::assessment::section_grid(0.05, 4.95, 32);
-    (ship, grid)
+    let sections = HullSections::new(
+        ship.hull.as_ref().expect("hull"),
+        &grid,
+        ship.gravity,
+        ship.water_density,
+        &SectionSolver::default(),
+        &|_, _| {},
+    )
+    .expect("solves");
+    (ship, grid, sections)
 }
 
 #[test]
 fn cached_hull_sweep_equals_independent_solves() {
-    let (ship, grid) = great_lakes();
+    let (ship, grid, sections) = great_lakes();
     let hull = ship.hull.as_ref().expect("hull");
     let solver = SectionSolver::default();
-    let sections = HullSections::new(
-        hull,
-        &grid,
-        ship.gravity,
-        ship.water_density,
-        &solver,
-        &|_, _| {},
-    )
-    .expect("solves");
     // The midship station and a bow station (different meshes).
     for s in [3, hull.stations.len() / 2] {
         let shape = SectionShape::new(hull.stations[s].contour.clone());
@@ -69,18 +71,9 @@ fn cached_hull_sweep_equals_independent_solves() {
 
 #[test]
 fn haskind_window_equals_the_integral_on_each_mesh() {
-    let (ship, grid) = great_lakes();
+    let (ship, grid, sections) = great_lakes();
     let hull = ship.hull.as_ref().expect("hull");
     let solver = SectionSolver::default();
-    let sections = HullSections::new(
-        hull,
-        &grid,
-        ship.gravity,
-        ship.water_density,
-        &solver,
-        &|_, _| {},
-    )
-    .expect("solves");
     let shape_of = |s: usize| SectionShape::new(hull.stations[s].contour.clone());
     for s in [3, hull.stations.len() / 2] {
         let shape = shape_of(s);
