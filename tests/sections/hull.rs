@@ -16,10 +16,12 @@ use springing::sections::radiation::Frequency;
 use springing::ship::Ship;
 use std::path::Path;
 
-/// The ballast 1000-footer, its section grid up to ω²B/2g = 40, and its
-/// sections solved by the cached hull sweep.
-fn great_lakes() -> (Ship, Vec<f64>, HullSections) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft-ballast.toml");
+/// A shipped 1000-footer (`file` in ships/), its section grid up to
+/// ω²B/2g = 40, and its sections solved by the cached hull sweep.
+fn great_lakes(file: &str) -> (Ship, Vec<f64>, HullSections) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("ships")
+        .join(file);
     let ship = Ship::from_file(&path).expect("shipped file");
     let grid = springing::assessment::section_grid(0.05, 4.95, 32);
     let sections = HullSections::new(
@@ -36,7 +38,13 @@ fn great_lakes() -> (Ship, Vec<f64>, HullSections) {
 
 #[test]
 fn cached_hull_sweep_equals_independent_solves() {
-    let (ship, grid, sections) = great_lakes();
+    for file in ["great-lakes-1000ft-ballast.toml", "great-lakes-1000ft.toml"] {
+        check_sweep(file);
+    }
+}
+
+fn check_sweep(file: &str) {
+    let (ship, grid, sections) = great_lakes(file);
     let hull = ship.hull.as_ref().expect("hull");
     let solver = SectionSolver::default();
     // The midship station and a bow station (different meshes).
@@ -55,13 +63,13 @@ fn cached_hull_sweep_equals_independent_solves() {
             let scale = alone.added_mass.abs().max(1.0);
             assert!(
                 (swept.added_mass[f] - alone.added_mass).abs() <= 1e-12 * scale,
-                "station {s}, ω = {omega}: a {} vs {}",
+                "{file} station {s}, ω = {omega}: a {} vs {}",
                 swept.added_mass[f],
                 alone.added_mass
             );
             assert!(
                 (swept.damping[f] - alone.damping).abs() <= 1e-12 * scale * omega,
-                "station {s}, ω = {omega}: b {} vs {}",
+                "{file} station {s}, ω = {omega}: b {} vs {}",
                 swept.damping[f],
                 alone.damping
             );
@@ -71,7 +79,7 @@ fn cached_hull_sweep_equals_independent_solves() {
 
 #[test]
 fn haskind_window_equals_the_integral_on_each_mesh() {
-    let (ship, grid, sections) = great_lakes();
+    let (ship, grid, sections) = great_lakes("great-lakes-1000ft-ballast.toml");
     let hull = ship.hull.as_ref().expect("hull");
     let solver = SectionSolver::default();
     let shape_of = |s: usize| SectionShape::new(hull.stations[s].contour.clone());
