@@ -27,7 +27,7 @@ use crate::response::condition::{ConditionResponse, ResponseModel};
 use crate::response::wet::WetMode;
 use crate::seas::fatigue::{dirlik_damage_rate, narrow_band_damage_rate};
 use crate::seas::spectrum::{spreading, WaveSpectrum};
-use crate::seas::statistics::{DirectionalSpectrum, ResponseSpectrum, Statistics};
+use crate::seas::statistics::{trapezoid, DirectionalSpectrum, ResponseSpectrum, Statistics};
 use crate::sections::coefficients::SectionSolver;
 use crate::sections::hull::HullSections;
 use crate::ship::{Condition, FrequencyGrid, Ship};
@@ -166,13 +166,11 @@ type Transfer = (Vec<Complex64>, Vec<Complex64>, Vec<Vec<Complex64>>);
 /// m₀ of `wave` between `lo` and `hi` (trapezoidal rule, 4000 intervals).
 fn wave_variance(wave: &WaveSpectrum, lo: f64, hi: f64) -> f64 {
     let n = 4000;
-    let h = (hi - lo) / n as f64;
-    (0..n)
-        .map(|i| {
-            let (a, b) = (lo + i as f64 * h, lo + (i + 1) as f64 * h);
-            0.5 * h * (wave.density(a) + wave.density(b))
-        })
-        .sum()
+    let omega: Vec<f64> = (0..=n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .collect();
+    let density: Vec<f64> = omega.iter().map(|&w| wave.density(w)).collect();
+    trapezoid(&omega, &density)
 }
 
 /// Transfer functions needed from one direction's response.

@@ -246,17 +246,31 @@ pub struct SectionSolution {
 }
 
 impl SectionSolution {
-    /// Extrapolates (or takes the fine value of) any scalar computed from a
-    /// mesh and its solution.
-    pub fn combine<T>(&self, f: impl Fn(&HeaveRadiation, &SectionMesh) -> T) -> T
+    /// Extrapolates any quantity X computed from a mesh (with its key) and
+    /// its solution: Σ w X(mesh) with the Richardson weights 2 on the fine
+    /// and −1 on the coarse mesh (1 on the fine one without extrapolation).
+    pub fn combine_keyed<T>(
+        &self,
+        mut f: impl FnMut(MeshKey, &HeaveRadiation, &SectionMesh) -> T,
+    ) -> T
     where
-        T: std::ops::Mul<f64, Output = T> + std::ops::Sub<Output = T>,
+        T: std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
     {
-        let fine = f(&self.fine.0, &self.fine.1);
+        let (fine_radiation, fine_mesh) = &self.fine;
+        let fine = f(MeshKey::fine(self.request), fine_radiation, fine_mesh);
         match &self.coarse {
-            Some((r, m)) => fine * 2.0 - f(r, m),
+            Some((r, m)) => fine * 2.0 + f(MeshKey::coarse(self.request), r, m) * -1.0,
             None => fine,
         }
+    }
+
+    /// [`SectionSolution::combine_keyed`] for quantities that do not need
+    /// the mesh key.
+    pub fn combine<T>(&self, mut f: impl FnMut(&HeaveRadiation, &SectionMesh) -> T) -> T
+    where
+        T: std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
+    {
+        self.combine_keyed(|_, r, m| f(r, m))
     }
 
     /// a, b (clamped ≥ 0: b ≥ 0 is energy conservation; where b is below

@@ -81,14 +81,20 @@ pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64) -> Vec<f64> {
                 None => exponent(m),
                 Some((pm, pe)) => {
                     let d = [m[0] - pm[0], m[1] - pm[1]];
-                    let same = step.is_some_and(|(sd, _)| {
-                        let tol = 1e-13 * (d[0].abs() + d[1].abs());
-                        (d[0] - sd[0]).abs() <= tol && (d[1] - sd[1]).abs() <= tol
-                    });
-                    if !same {
-                        step = Some((d, exponent(d)));
-                    }
-                    pe * step.map_or(Complex64::new(1.0, 0.0), |(_, se)| se)
+                    let tol = 1e-13 * (d[0].abs() + d[1].abs());
+                    let se = match step {
+                        Some((sd, se))
+                            if (d[0] - sd[0]).abs() <= tol && (d[1] - sd[1]).abs() <= tol =>
+                        {
+                            se
+                        }
+                        _ => {
+                            let se = exponent(d);
+                            step = Some((d, se));
+                            se
+                        }
+                    };
+                    pe * se
                 }
             };
             previous = Some((m, e));

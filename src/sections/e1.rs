@@ -50,7 +50,7 @@ pub fn exp_e1_to(z: Complex64, tolerance: f64) -> Complex64 {
     if r >= 40.0 {
         asymptotic(z, tol2)
     } else if uses_series(z) {
-        series(z, tol2) * z.exp()
+        e1_series_with_log(z, ln_from_above(z), tolerance) * z.exp()
     } else {
         continued_fraction(z, tol2)
     }
@@ -74,13 +74,13 @@ pub fn e1(z: Complex64) -> Complex64 {
     exp_e1(z) * (-z).exp()
 }
 
-fn series(z: Complex64, tol2: f64) -> Complex64 {
-    // ln z with the branch from above on the cut: Im ln z = π there.
+/// ln z with the branch from above on the cut: Im ln z = π there.
+fn ln_from_above(z: Complex64) -> Complex64 {
     let mut log = z.ln();
     if z.im == 0.0 && z.re < 0.0 {
         log.im = std::f64::consts::PI;
     }
-    -EULER_GAMMA - log - series_sum(z, tol2)
+    log
 }
 
 /// Σ_{n≥1} (−z)ⁿ/(n n!) to relative size √`tol2`.

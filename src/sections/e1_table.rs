@@ -132,23 +132,56 @@ pub fn exp_e1_fast(z: Complex64) -> Complex64 {
     if !on_grid(z) {
         return exp_e1_to(z, TOLERANCE);
     }
-    let (w0, node) = table().nearest(z);
-    let d = z - w0;
-    let minus_inv = -w0.inv();
-    let mut c = node.g;
-    let mut sum = c;
-    let (mut power_inv, mut power_d) = (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0));
-    for n in 1..20 {
-        power_inv *= minus_inv;
-        power_d *= d;
-        c = (c + power_inv) / n as f64;
-        let term = c * power_d;
-        sum += term;
-        if term.norm_sqr() <= TOLERANCE * TOLERANCE * sum.norm_sqr() {
-            break;
+    Expansion::about_nearest_node(z).g
+}
+
+/// The Taylor series of g = e^z E1(z) about the grid node w₀ nearest z
+/// (z on the grid, Im z ≥ 0), with the sums that give its antiderivatives.
+struct Expansion {
+    node: &'static Node,
+    /// d = z − w₀.
+    d: Complex64,
+    /// g(z) = Σ eₙ, eₙ = cₙ dⁿ.
+    g: Complex64,
+    /// Σ eₙ/(n+1).
+    over_1: Complex64,
+    /// Σ eₙ/((n+1)(n+2)).
+    over_2: Complex64,
+}
+
+impl Expansion {
+    fn about_nearest_node(z: Complex64) -> Expansion {
+        let (w0, node) = table().nearest(z);
+        let d = z - w0;
+        // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀, and the terms eₙ = cₙ dⁿ: the
+        // coefficient, mⁿ and dⁿ recurrences are independent of each other
+        // (short dependency chains), with constant reciprocals for 1/n.
+        let m = -w0.conj() * (1.0 / w0.norm_sqr());
+        let (mut c, mut m_n, mut d_n) =
+            (node.g, Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0));
+        let mut g = c;
+        let mut over_1 = c;
+        let mut over_2 = c * 0.5;
+        for n in 1..RECIPROCALS.len() - 2 {
+            m_n *= m;
+            d_n *= d;
+            c = (c + m_n) * RECIPROCALS[n];
+            let term = c * d_n;
+            g += term;
+            over_1 += term * RECIPROCALS[n + 1];
+            over_2 += term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
+            if term.norm_sqr() <= TOLERANCE * TOLERANCE * g.norm_sqr() {
+                break;
+            }
+        }
+        Expansion {
+            node,
+            d,
+            g,
+            over_1,
+            over_2,
         }
     }
-    sum
 }
 
 /// The functions the closed-form panel integrals of the free-surface
@@ -180,29 +213,13 @@ impl WaveTerms {
         if !on_grid(z) {
             return WaveTerms::direct(z, TOLERANCE);
         }
-        let (w0, node) = table().nearest(z);
-        let d = z - w0;
-        // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀, and the terms eₙ = cₙ dⁿ: the
-        // coefficient, mⁿ and dⁿ recurrences are independent of each other
-        // (short dependency chains), with constant reciprocals for 1/n.
-        let m = -w0.conj() * (1.0 / w0.norm_sqr());
-        let (mut c, mut m_n, mut d_n) =
-            (node.g, Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0));
-        let mut g = c;
-        let mut over_1 = c; // Σ eₙ/(n+1)
-        let mut over_2 = c * 0.5; // Σ eₙ/((n+1)(n+2))
-        for n in 1..RECIPROCALS.len() - 2 {
-            m_n *= m;
-            d_n *= d;
-            c = (c + m_n) * RECIPROCALS[n];
-            let term = c * d_n;
-            g += term;
-            over_1 += term * RECIPROCALS[n + 1];
-            over_2 += term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
-            if term.norm_sqr() <= TOLERANCE * TOLERANCE * g.norm_sqr() {
-                break;
-            }
-        }
+        let Expansion {
+            node,
+            d,
+            g,
+            over_1,
+            over_2,
+        } = Expansion::about_nearest_node(z);
         let f_integral = node.f_integral + over_1 * d;
         let g_integral = node.g_integral + node.f_integral * d + over_2 * d * d;
         // e^{d̄} = Σ d̄ⁿ/n! to n = 8 (|d| ≤ h/√2 = 0.088: the first omitted

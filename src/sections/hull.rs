@@ -165,6 +165,18 @@ impl HullSections {
         self.shape_of[station]
     }
 
+    /// `f(station)` for every station, evaluated once per distinct section
+    /// (on its first station) and shared by the stations with the same
+    /// contour, e.g. along a parallel middle body.
+    pub fn per_shape<T: Copy>(&self, mut f: impl FnMut(usize) -> T) -> Vec<T> {
+        let mut by_shape: Vec<Option<T>> = vec![None; self.solutions.len()];
+        self.shape_of
+            .iter()
+            .enumerate()
+            .map(|(station, &shape)| *by_shape[shape].get_or_insert_with(|| f(station)))
+            .collect()
+    }
+
     /// [`HullSections::haskind`] at the grid frequencies `frequencies` of one
     /// station, computing the panel weights once per distinct mesh (meshes
     /// coincide across neighbouring frequencies except where the
@@ -186,20 +198,7 @@ impl HullSections {
                 out.push(Complex64::new(0.0, 0.0));
                 continue;
             };
-            let pairs = std::iter::once((
-                MeshKey::fine(s.request),
-                &s.fine.1,
-                &s.fine.0.potential,
-                2.0_f64,
-            ))
-            .chain(
-                s.coarse
-                    .as_ref()
-                    .map(|(r, m)| (MeshKey::coarse(s.request), m, &r.potential, -1.0)),
-            );
-            let mut value = Complex64::new(0.0, 0.0);
-            let single = s.coarse.is_none();
-            for (key, mesh, potential, factor) in pairs {
+            let value = s.combine_keyed(|key, r, mesh| {
                 let pos = match cache.iter().position(|(m, _)| *m == key) {
                     Some(i) => i,
                     None => {
@@ -207,9 +206,8 @@ impl HullSections {
                         cache.len() - 1
                     }
                 };
-                let factor = if single { 1.0 } else { factor };
-                value += factor * haskind_with_weights(&cache[pos].1, potential);
-            }
+                haskind_with_weights(&cache[pos].1, &r.potential)
+            });
             out.push(value);
         }
         out

@@ -86,22 +86,29 @@ impl Influence {
 
 /// The full influence of every panel of `sources` (and its mirror) at
 /// `p`: wave part at wavenumber `k` (None: ω = ∞) plus the logarithms;
-/// `own` is the index of the panel whose midpoint `p` is, if any.
+/// `own` is the index of the panel whose midpoint `p` is, if any. At
+/// finite frequency `logs` may give the logarithmic part of the row
+/// already computed ([`logarithmic_row`]; see
+/// [`super::radiation::RankineInfluence`]).
 pub fn influence_row(
     k: Option<f64>,
     p: [f64; 2],
     sources: &[&Panel],
     own: Option<usize>,
+    logs: Option<&[[f64; 3]]>,
 ) -> Vec<Influence> {
     let mut row = match k {
         Some(k) => wave_row(k, p, sources),
         None => vec![Influence::ZERO; sources.len()],
     };
-    for (out, logs) in row
-        .iter_mut()
-        .zip(logarithmic_row(k.is_some(), p, sources, own))
-    {
-        out.add_real(logs);
+    let add = |row: &mut Vec<Influence>, logs: &[[f64; 3]]| {
+        for (out, logs) in row.iter_mut().zip(logs) {
+            out.add_real(*logs);
+        }
+    };
+    match logs.filter(|_| k.is_some()) {
+        Some(logs) => add(&mut row, logs),
+        None => add(&mut row, &logarithmic_row(k.is_some(), p, sources, own)),
     }
     row
 }
@@ -174,7 +181,8 @@ fn log_panel(p: [f64; 2], panel: &Panel, [ln_a, ln_b]: [f64; 2], on_panel: bool)
 /// frequency-dependent part, wavenumber `k` > 0).
 pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
     let mut ends = [VertexMemo::default(), VertexMemo::default()];
-    let vertex = |q: [f64; 2]| WaveVertex::new(k, p, q);
+    let vertex = |q: [f64; 2]| wave_terms(k, p, q);
+    let two_ln_k = 2.0 * k.ln();
     sources
         .iter()
         .map(|source| {
@@ -186,33 +194,44 @@ pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
                     continue;
                 }
                 let [va, vb] = memo.ends(half, vertex);
-                out.add(wave_panel(k, p, half, va, vb));
+                out.add(wave_panel(k, two_ln_k, p, half, va, vb));
             }
             out
         })
         .collect()
 }
 
+/// The wave-part antiderivatives at vertex `q` seen from `p`, at
+/// w = K(z + z_Q + i|y − y_Q|).
+fn wave_terms(k: f64, p: [f64; 2], q: [f64; 2]) -> WaveTerms {
+    WaveTerms::new(Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs()))
+}
+
 /// The closed-form wave part of one panel from its end values, split
-/// where it crosses y_Q = y.
-fn wave_panel(k: f64, p: [f64; 2], panel: &Panel, va: WaveVertex, vb: WaveVertex) -> Influence {
-    let l = panel.length();
-    let t = [(panel.b[0] - panel.a[0]) / l, (panel.b[1] - panel.a[1]) / l];
+/// where it crosses y_Q = y (`two_ln_k` = 2 ln K).
+fn wave_panel(
+    k: f64,
+    two_ln_k: f64,
+    p: [f64; 2],
+    panel: &Panel,
+    va: WaveTerms,
+    vb: WaveTerms,
+) -> Influence {
+    let (l, t) = (panel.length(), panel.tangent());
     let (xa, xb) = (p[0] - panel.a[0], p[0] - panel.b[0]);
     if xa * xb < 0.0 {
         let u = xa / (xa - xb);
-        let c = panel.point(u);
-        let vc = WaveVertex::new(k, p, c);
+        let vc = wave_terms(k, p, panel.point(u));
         let mut out = Influence::ZERO;
         for (ell, v0, v1, x) in [(u * l, va, vc, xa), ((1.0 - u) * l, vc, vb, xb)] {
             if ell > 1e-12 * l {
-                out.add(wave_segment(k, t, ell, v0, v1, x.signum()));
+                out.add(wave_segment(k, two_ln_k, t, ell, v0, v1, x.signum()));
             }
         }
         return out;
     }
     let s = if xa + xb < 0.0 { -1.0 } else { 1.0 };
-    wave_segment(k, t, l, va, vb, s)
+    wave_segment(k, two_ln_k, t, l, va, vb, s)
 }
 
 /// ∫ R ds over a straight segment of length `ell` and unit tangent `t` on
@@ -221,10 +240,11 @@ fn wave_panel(k: f64, p: [f64; 2], panel: &Panel, va: WaveVertex, vb: WaveVertex
 /// end differences need no division.
 fn wave_segment(
     k: f64,
+    two_ln_k: f64,
     t: [f64; 2],
     ell: f64,
-    v0: WaveVertex,
-    v1: WaveVertex,
+    v0: WaveTerms,
+    v1: WaveTerms,
     s: f64,
 ) -> Influence {
     let scale = Complex64::new(t[1] / k, s * t[0] / k);
@@ -236,7 +256,7 @@ fn wave_segment(
     // 2πi ∫ e^{w̄} and its K multiple.
     let wave = Complex64::new(-two_pi * int_e.im, two_pi * int_e.re);
     Influence {
-        value: Complex64::new(2.0 * k.ln() * ell - 2.0 * int_g.re, 0.0) + wave,
+        value: Complex64::new(two_ln_k * ell - 2.0 * int_g.re, 0.0) + wave,
         d_dy: s * (Complex64::new(2.0 * k * int_f.im, 0.0) + two_pi * k * int_e),
         d_dz: Complex64::new(-2.0 * k * int_f.re, 0.0) + k * wave,
     }
@@ -269,30 +289,6 @@ fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
         &GAUSS4
     } else {
         &GAUSS8
-    }
-}
-
-/// The end values of the wave-part antiderivatives at one vertex Q seen
-/// from P.
-#[derive(Debug, Clone, Copy)]
-struct WaveVertex {
-    /// G(w) = e^w E1(w) + (1 + w) ln w − w.
-    g_integral: Complex64,
-    /// F(w) = e^w E1(w) + ln w.
-    f_integral: Complex64,
-    /// e^{w̄}.
-    wave: Complex64,
-}
-
-impl WaveVertex {
-    fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> WaveVertex {
-        let w = Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs());
-        let terms = WaveTerms::new(w);
-        WaveVertex {
-            g_integral: terms.g_integral,
-            f_integral: terms.f_integral,
-            wave: terms.wave,
-        }
     }
 }
 

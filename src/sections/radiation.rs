@@ -38,7 +38,7 @@
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::geometry::SectionMesh;
-use super::influence::{influence_row, logarithmic_row, wave_row};
+use super::influence::{influence_row, logarithmic_row};
 use super::panel::Panel;
 use crate::error::SectionError;
 use crate::linalg::ComplexLu;
@@ -178,18 +178,8 @@ impl SymmetricSolution {
             if on_body {
                 rhs[i] = normal_velocity(collocation);
             }
-            let row = match (k, cached) {
-                (Some(k), Some(r)) => {
-                    let mut row = wave_row(k, p, &sources);
-                    for (inf, logs) in row.iter_mut().zip(&r.entries[i * n..(i + 1) * n]) {
-                        inf.value += logs[0];
-                        inf.d_dy += logs[1];
-                        inf.d_dz += logs[2];
-                    }
-                    row
-                }
-                _ => influence_row(k, p, &sources, Some(i)),
-            };
+            let logs = cached.map(|r| &r.entries[i * n..(i + 1) * n]);
+            let row = influence_row(k, p, &sources, Some(i), logs);
             for (j, inf) in row.iter().enumerate() {
                 if on_body {
                     matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
@@ -249,7 +239,11 @@ impl HeaveRadiation {
         let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
         let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
         let mut out = [Complex64::new(0.0, 0.0); 3];
-        for (s, inf) in self.sources.iter().zip(influence_row(k, p, &sources, None)) {
+        for (s, inf) in self
+            .sources
+            .iter()
+            .zip(influence_row(k, p, &sources, None, None))
+        {
             out[0] += s * inf.value;
             out[1] += s * inf.d_dy;
             out[2] += s * inf.d_dz;

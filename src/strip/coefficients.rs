@@ -19,7 +19,7 @@
 //! response stage are formed.
 
 use super::diffraction::{sectional_diffraction_with_phase, speed_moment, Encounter};
-use super::excitation::{froude_krylov_sectional, station_integrals, station_shapes};
+use super::excitation::{froude_krylov_sectional, station_integral, station_shapes};
 use super::quadrature::HullQuadrature;
 use super::radiation::{GeneralizedRadiation, RadiationBasis};
 use super::restoring::restoring;
@@ -272,7 +272,7 @@ impl<'a> StripModel<'a> {
     pub fn sectional_loads(&self, condition: &Condition, omega_wave: f64) -> SectionalLoads {
         let (e, floored) = self.encounter(condition, omega_wave);
         let q = &self.quadrature;
-        let (a, b) = self.table.station_values(e.omega_encounter.abs());
+        let (added_mass, damping) = self.table.sampled(&self.sampler, e.omega_encounter.abs());
         let f = self.station_froude_krylov(e.wavenumber, e.heading);
         // One incident phase per quadrature point for both wave forces.
         let phase = e.phase(&q.x);
@@ -292,13 +292,8 @@ impl<'a> StripModel<'a> {
                 self.density,
                 self.gravity,
             ),
-            added_mass: self.sampler.sample(&a),
-            damping: self
-                .sampler
-                .sample(&b)
-                .into_iter()
-                .map(|v| v.max(0.0))
-                .collect(),
+            added_mass,
+            damping,
             encounter: e,
             encounter_floored: floored,
         }
@@ -308,19 +303,8 @@ impl<'a> StripModel<'a> {
     /// each distinct contour integrated once (stations sharing a contour,
     /// e.g. a parallel middle body, share F).
     fn station_froude_krylov(&self, k: f64, beta: f64) -> Vec<f64> {
-        let n = self.shapes.len();
-        let distinct = (0..n)
-            .map(|s| self.sections.shape_of(s) + 1)
-            .max()
-            .unwrap_or(0);
-        let mut by_shape: Vec<Option<f64>> = vec![None; distinct];
-        (0..n)
-            .map(|s| {
-                *by_shape[self.sections.shape_of(s)].get_or_insert_with(|| {
-                    station_integrals(std::slice::from_ref(&self.shapes[s]), k, beta)[0]
-                })
-            })
-            .collect()
+        self.sections
+            .per_shape(|s| station_integral(self.shapes[s].as_ref(), k, beta))
     }
 
     /// Generalized coefficients from the sectional quantities.

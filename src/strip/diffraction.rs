@@ -85,27 +85,14 @@ pub fn sectional_diffraction_with_phase(
     let hi = (lo + 4).min(grid.len());
     let lo = hi.saturating_sub(4);
     let window = &grid[lo..hi];
-    let stations = sections.stations.len();
-    let (mut re, mut im) = (Vec::with_capacity(stations), Vec::with_capacity(stations));
-    // Stations sharing a contour (a parallel middle body) share I.
-    let mut by_shape: Vec<(usize, f64, f64)> = Vec::new();
     let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
-    for s in 0..stations {
-        let shape = sections.shape_of(s);
-        let (r, i) = match by_shape.iter().find(|(k, _, _)| *k == shape) {
-            Some(&(_, r, i)) => (r, i),
-            None => {
-                let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
-                let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
-                let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
-                let (r, i) = (r.at(w_abs), sign * i.at(w_abs));
-                by_shape.push((shape, r, i));
-                (r, i)
-            }
-        };
-        re.push(r);
-        im.push(i);
-    }
+    let integrals = sections.per_shape(|s| {
+        let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
+        let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
+        let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
+        (r.at(w_abs), sign * i.at(w_abs))
+    });
+    let (re, im): (Vec<f64>, Vec<f64>) = integrals.into_iter().unzip();
     let (re, im) = (sampler.sample(&re), sampler.sample(&im));
     let factor = density * gravity * e.omega_encounter / e.omega_wave;
     re.iter()

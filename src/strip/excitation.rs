@@ -52,11 +52,13 @@ pub fn froude_krylov_sectional(
 pub fn station_integrals(shapes: &[Option<SectionShape>], k: f64, beta: f64) -> Vec<f64> {
     shapes
         .iter()
-        .map(|s| {
-            s.as_ref()
-                .map_or(0.0, |s| froude_krylov_integral(s, k, beta.sin()))
-        })
+        .map(|s| station_integral(s.as_ref(), k, beta))
         .collect()
+}
+
+/// F(x) of one station (0 without immersed contour).
+pub fn station_integral(shape: Option<&SectionShape>, k: f64, beta: f64) -> f64 {
+    shape.map_or(0.0, |s| froude_krylov_integral(s, k, beta.sin()))
 }
 
 /// The contour of every station as a [`SectionShape`] (None when empty).

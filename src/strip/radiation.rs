@@ -50,39 +50,67 @@ impl GeneralizedRadiation {
         speed: f64,
     ) -> GeneralizedRadiation {
         let n = q.modes();
-        let (u, u2w2) = (speed, speed * speed / (omega * omega));
-        let mut a = DMatrix::zeros(n, n);
-        let mut b = DMatrix::zeros(n, n);
-        // Symmetric parts (ψψ, ψ'ψ') and the antisymmetric Δ are summed on
-        // the upper triangle and mirrored.
+        let pairs = n * (n + 1) / 2;
+        let mut sum_a = vec![[0.0; 3]; pairs];
+        let mut sum_b = vec![[0.0; 3]; pairs];
         for i in 0..q.x.len() {
-            let (w, psi, dpsi) = (q.weight[i], &q.shape[i], &q.slope[i]);
+            let w = q.weight[i];
             if w == 0.0 {
                 continue;
             }
-            let (am, dm) = (w * added[i], w * damping[i]);
-            for k in 0..n {
-                for l in k..n {
-                    let pp = psi[k] * psi[l];
-                    let delta = psi[k] * dpsi[l] - dpsi[k] * psi[l];
-                    let dd = dpsi[k] * dpsi[l];
-                    let sym_a = pp * am + u2w2 * dd * am;
-                    let sym_b = pp * dm + u2w2 * dd * dm;
-                    let anti_a = u / (omega * omega) * delta * dm;
-                    let anti_b = -u * delta * am;
-                    a[(k, l)] += sym_a + anti_a;
-                    b[(k, l)] += sym_b + anti_b;
-                    if l != k {
-                        a[(l, k)] += sym_a - anti_a;
-                        b[(l, k)] += sym_b - anti_b;
-                    }
-                }
+            accumulate_pairs(&mut sum_a, w * added[i], &q.shape[i], &q.slope[i]);
+            accumulate_pairs(&mut sum_b, w * damping[i], &q.shape[i], &q.slope[i]);
+        }
+        assemble(n, &sum_a, &sum_b, omega, speed)
+    }
+}
+
+/// Adds c [ψ_k ψ_l, ψ_k' ψ_l', Δ_kl] for every pair k ≤ l (row-major upper
+/// triangle) to `sums`.
+fn accumulate_pairs(sums: &mut [[f64; 3]], c: f64, psi: &[f64], dpsi: &[f64]) {
+    let n = psi.len();
+    let mut p = 0;
+    for k in 0..n {
+        for l in k..n {
+            sums[p][0] += c * psi[k] * psi[l];
+            sums[p][1] += c * dpsi[k] * dpsi[l];
+            sums[p][2] += c * (psi[k] * dpsi[l] - dpsi[k] * psi[l]);
+            p += 1;
+        }
+    }
+}
+
+/// A and B (module doc) from the pair integrals [∫ a ψψ, ∫ a ψ'ψ', ∫ a Δ]
+/// of a (`sum_a`) and of b (`sum_b`), upper triangle: the symmetric parts
+/// are mirrored, the antisymmetric Δ terms change sign.
+fn assemble(
+    n: usize,
+    sum_a: &[[f64; 3]],
+    sum_b: &[[f64; 3]],
+    omega: f64,
+    speed: f64,
+) -> GeneralizedRadiation {
+    let (u, u2w2) = (speed, speed * speed / (omega * omega));
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DMatrix::zeros(n, n);
+    let mut p = 0;
+    for k in 0..n {
+        for l in k..n {
+            let ([pa, da, la], [pb, db, lb]) = (sum_a[p], sum_b[p]);
+            let (sym_a, sym_b) = (pa + u2w2 * da, pb + u2w2 * db);
+            let (anti_a, anti_b) = (u / (omega * omega) * lb, -u * la);
+            a[(k, l)] = sym_a + anti_a;
+            b[(k, l)] = sym_b + anti_b;
+            if l != k {
+                a[(l, k)] = sym_a - anti_a;
+                b[(l, k)] = sym_b - anti_b;
             }
+            p += 1;
         }
-        GeneralizedRadiation {
-            added_mass: a,
-            damping: b,
-        }
+    }
+    GeneralizedRadiation {
+        added_mass: a,
+        damping: b,
     }
 }
 
@@ -127,16 +155,7 @@ impl RadiationBasis {
                     continue;
                 }
                 let row = &mut integrals[beta * pairs..(beta + 1) * pairs];
-                let mut p = 0;
-                for k in 0..n {
-                    for l in k..n {
-                        let c = w * hw;
-                        row[p][0] += c * psi[k] * psi[l];
-                        row[p][1] += c * dpsi[k] * dpsi[l];
-                        row[p][2] += c * (psi[k] * dpsi[l] - dpsi[k] * psi[l]);
-                        p += 1;
-                    }
-                }
+                accumulate_pairs(row, w * hw, psi, dpsi);
             }
         }
         RadiationBasis {
@@ -178,27 +197,6 @@ impl RadiationBasis {
                 }
             }
         }
-        let (u, u2w2) = (speed, speed * speed / (omega * omega));
-        let mut a = DMatrix::zeros(n, n);
-        let mut b = DMatrix::zeros(n, n);
-        let mut p = 0;
-        for k in 0..n {
-            for l in k..n {
-                let ([pa, da, la], [pb, db, lb]) = (sum_a[p], sum_b[p]);
-                let (sym_a, sym_b) = (pa + u2w2 * da, pb + u2w2 * db);
-                let (anti_a, anti_b) = (u / (omega * omega) * lb, -u * la);
-                a[(k, l)] = sym_a + anti_a;
-                b[(k, l)] = sym_b + anti_b;
-                if l != k {
-                    a[(l, k)] = sym_a - anti_a;
-                    b[(l, k)] = sym_b - anti_b;
-                }
-                p += 1;
-            }
-        }
-        GeneralizedRadiation {
-            added_mass: a,
-            damping: b,
-        }
+        assemble(n, &sum_a, &sum_b, omega, speed)
     }
 }

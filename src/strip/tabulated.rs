@@ -71,6 +71,16 @@ impl TabulatedSections {
         )
     }
 
+    /// a(x, ω) and b(x, ω) ≥ 0 at the points of `sampler` (whose knots
+    /// are the stations).
+    pub fn sampled(&self, sampler: &PchipSampler, omega: f64) -> (Vec<f64>, Vec<f64>) {
+        let (a, b) = self.station_values(omega);
+        (
+            sampler.sample(&a),
+            sampler.sample(&b).into_iter().map(|v| v.max(0.0)).collect(),
+        )
+    }
+
     fn along_hull(&self, table: &[Pchip], x: f64, omega: f64) -> f64 {
         let values: Vec<f64> = table.iter().map(|p| p.at(omega)).collect();
         Pchip::new(self.x.clone(), values).at(x)
@@ -91,11 +101,6 @@ impl SectionalCoefficients for TabulatedSections {
         (self.x[0], self.x[self.x.len() - 1])
     }
     fn profile(&self, xs: &[f64], omega: f64) -> (Vec<f64>, Vec<f64>) {
-        let (a, b) = self.station_values(omega);
-        let sampler = PchipSampler::new(self.x.clone(), xs);
-        (
-            sampler.sample(&a),
-            sampler.sample(&b).into_iter().map(|v| v.max(0.0)).collect(),
-        )
+        self.sampled(&PchipSampler::new(self.x.clone(), xs), omega)
     }
 }
