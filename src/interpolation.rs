@@ -40,31 +40,31 @@ impl Pchip {
 
 /// The Fritsch–Butland slopes of the PCHIP through (x_i, y_i).
 pub fn pchip_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
-    let n = x.len();
-    let mut slope = vec![0.0; n];
-    if n >= 2 {
-        let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
-        let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
-        for i in 1..n - 1 {
-            if d[i - 1] * d[i] > 0.0 {
-                let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
-                slope[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
-            }
-        }
-        slope[0] = end_slope(
-            h[0],
-            h.get(1).copied().unwrap_or(h[0]),
-            d[0],
-            d.get(1).copied().unwrap_or(d[0]),
-        );
-        slope[n - 1] = end_slope(
-            h[n - 2],
-            if n > 2 { h[n - 3] } else { h[n - 2] },
-            d[n - 2],
-            if n > 2 { d[n - 3] } else { d[n - 2] },
-        );
-    }
+    let mut slope = vec![0.0; x.len()];
+    pchip_slopes_into(x, y, &mut slope);
     slope
+}
+
+/// [`pchip_slopes`] into `slope` (as long as `x`), without allocating.
+pub fn pchip_slopes_into(x: &[f64], y: &[f64], slope: &mut [f64]) {
+    let n = x.len();
+    slope.fill(0.0);
+    if n < 2 {
+        return;
+    }
+    let h = |i: usize| x[i + 1] - x[i];
+    let d = |i: usize| (y[i + 1] - y[i]) / h(i);
+    for (i, slope) in slope.iter_mut().enumerate().take(n - 1).skip(1) {
+        let (d0, d1) = (d(i - 1), d(i));
+        if d0 * d1 > 0.0 {
+            let (w1, w2) = (2.0 * h(i) + h(i - 1), h(i) + 2.0 * h(i - 1));
+            *slope = (w1 + w2) / (w1 / d0 + w2 / d1);
+        }
+    }
+    // One-sided three-point ends (two points: the chord).
+    let (first, last) = if n > 2 { (1, n - 3) } else { (0, 0) };
+    slope[0] = end_slope(h(0), h(first), d(0), d(first));
+    slope[n - 1] = end_slope(h(n - 2), h(last), d(n - 2), d(last));
 }
 
 /// A point t in cell [x_i, x_{i+1}] of a knot grid and its cubic Hermite

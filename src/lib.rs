@@ -25,6 +25,7 @@
 pub mod assessment;
 pub mod beam;
 pub mod conventions;
+pub mod elementary;
 pub mod error;
 pub mod interpolation;
 pub mod linalg;

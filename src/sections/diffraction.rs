@@ -23,6 +23,7 @@ use super::froude_krylov::froude_krylov_integral;
 use super::geometry::{SectionMesh, SectionShape};
 use super::panel::Panel;
 use super::radiation::{Frequency, HeaveRadiation, SymmetricSolution};
+use crate::elementary::{exp4_parts, weighted_sum};
 use crate::error::SectionError;
 use num_complex::Complex64;
 
@@ -65,52 +66,39 @@ pub fn haskind_integral(
 /// The panel weights 2 ∂/∂n[e^{kz} cos(k y sin β)] L of the Haskind
 /// integral on `mesh` (reusable for every potential on the same mesh):
 /// w = 2k Re[e^{kz + iky sin β} (n_z + i sin β n_y)] L at each midpoint,
-/// with L n = (Δz, −Δy). Along a contour segment split into equal panels
-/// the midpoints advance by a constant step, so e^{kz + iky sin β} follows
-/// by one multiplication per panel (one exponential per segment).
+/// with L n = (Δz, −Δy).
 pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    haskind_weights_into(mesh, k, sin_beta, &mut out);
+    out
+}
+
+/// [`haskind_weights`] into `out` (cleared first), four midpoints at a
+/// time ([`crate::elementary::exp4_parts`]).
+pub fn haskind_weights_into(mesh: &SectionMesh, k: f64, sin_beta: f64, out: &mut Vec<f64>) {
     let ks = k * sin_beta;
-    let exponent = |d: [f64; 2]| Complex64::new(k * d[1], ks * d[0]).exp();
-    let mut previous: Option<([f64; 2], Complex64)> = None;
-    let mut step: Option<([f64; 2], Complex64)> = None;
-    mesh.body
-        .iter()
-        .map(|p| {
+    out.clear();
+    for chunk in mesh.body.chunks(4) {
+        let (mut kz, mut ksy, mut dy, mut dz) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        for (l, p) in chunk.iter().enumerate() {
             let m = p.midpoint();
-            let e = match previous {
-                None => exponent(m),
-                Some((pm, pe)) => {
-                    let d = [m[0] - pm[0], m[1] - pm[1]];
-                    let tol = 1e-13 * (d[0].abs() + d[1].abs());
-                    let se = match step {
-                        Some((sd, se))
-                            if (d[0] - sd[0]).abs() <= tol && (d[1] - sd[1]).abs() <= tol =>
-                        {
-                            se
-                        }
-                        _ => {
-                            let se = exponent(d);
-                            step = Some((d, se));
-                            se
-                        }
-                    };
-                    pe * se
-                }
-            };
-            previous = Some((m, e));
-            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
-            2.0 * k * (e * Complex64::new(-dy, sin_beta * dz)).re
-        })
-        .collect()
+            kz[l] = k * m[1];
+            ksy[l] = ks * m[0];
+            dy[l] = p.b[0] - p.a[0];
+            dz[l] = p.b[1] - p.a[1];
+        }
+        let (re, im) = exp4_parts(kz, ksy);
+        let mut w = [0.0; 4];
+        for l in 0..4 {
+            w[l] = 2.0 * k * (re[l] * -dy[l] - im[l] * sin_beta * dz[l]);
+        }
+        out.extend_from_slice(&w[..chunk.len()]);
+    }
 }
 
 /// Σ φ₃ w over the body panels.
 pub fn haskind_with_weights(weights: &[f64], potential: &[Complex64]) -> Complex64 {
-    weights
-        .iter()
-        .zip(potential)
-        .map(|(w, phi3)| phi3 * *w)
-        .sum()
+    weighted_sum(weights, potential)
 }
 
 /// Beam-sea heave excitation of `shape` on `mesh` at wave frequency `omega`.
@@ -152,7 +140,7 @@ pub fn beam_sea_heave_excitation(
 mod tests {
     use super::*;
 
-    /// The recurrence along equal panels against the direct formula
+    /// The weights against the direct formula
     /// 2 ∂/∂n[e^{kz} cos(k y sin β)] L at every midpoint: 1e-12.
     #[test]
     fn haskind_weights_equal_the_direct_formula() {

@@ -15,34 +15,52 @@
 //! the mean draft A/B as k → 0.
 
 use super::geometry::SectionShape;
+use crate::elementary::exp4_parts;
 use num_complex::Complex64;
 
 /// F(x) for wavenumber `k` and sin β (real: the section is symmetric).
+/// The exponentials e^{c} of the contour points four at a time
+/// ([`crate::elementary::exp4_parts`]); each segment contributes
+/// 2 Re[Δy (e^{c₁} − e^{c₀})/(c₁ − c₀)], by the series of
+/// e^{c₀} (e^d − 1)/d when |d| = |c₁ − c₀| < 0.01 (to d⁶: 2e-19 truncation;
+/// the difference form then loses at most 1e-14).
 pub fn froude_krylov_integral(shape: &SectionShape, k: f64, sin_beta: f64) -> f64 {
     let ks = k * sin_beta;
-    let points = shape.points();
-    let Some(first) = points.first() else {
-        return 0.0;
-    };
-    // e^{c} at the segment start, advanced by e^{d} along the contour.
-    let mut start = Complex64::new(k * first[1], ks * first[0]).exp();
     let mut sum = 0.0;
-    for w in points.windows(2) {
-        let (dy, dz) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
-        let d = Complex64::new(k * dz, ks * dy);
-        let step = d.exp();
-        if dy != 0.0 {
-            // (e^{c0 + d} − e^{c0})/d = e^{c0} (e^d − 1)/d, by series when small.
-            let ratio = if d.norm_sqr() < 1e-8 {
-                1.0 + d * (0.5 + d * (1.0 / 6.0 + d / 24.0))
-            } else {
-                (step - 1.0) / d
-            };
-            sum += 2.0 * (dy * start * ratio).re;
+    // The previous point: y, exponent c and e^c.
+    let mut previous: Option<(f64, Complex64, Complex64)> = None;
+    for chunk in shape.points().chunks(4) {
+        let (mut kz, mut ksy) = ([0.0; 4], [0.0; 4]);
+        for (l, p) in chunk.iter().enumerate() {
+            kz[l] = k * p[1];
+            ksy[l] = ks * p[0];
         }
-        start *= step;
+        let (re, im) = exp4_parts(kz, ksy);
+        for (l, p) in chunk.iter().enumerate() {
+            let (c, e) = (Complex64::new(kz[l], ksy[l]), Complex64::new(re[l], im[l]));
+            if let Some((y0, c0, e0)) = previous {
+                let dy = p[0] - y0;
+                if dy != 0.0 {
+                    sum += 2.0 * (dy * segment_mean(c - c0, e0, e)).re;
+                }
+            }
+            previous = Some((p[0], c, e));
+        }
     }
     sum
+}
+
+/// (e^{c₁} − e^{c₀})/d for d = c₁ − c₀ from e₀ = e^{c₀} and e₁ = e^{c₁}.
+fn segment_mean(d: Complex64, e0: Complex64, e1: Complex64) -> Complex64 {
+    if d.norm_sqr() < 1e-4 {
+        let series = 1.0
+            + d * (0.5
+                + d * (1.0 / 6.0
+                    + d * (1.0 / 24.0 + d * (1.0 / 120.0 + d * (1.0 / 720.0 + d / 5040.0)))));
+        e0 * series
+    } else {
+        (e1 - e0) * d.conj() * (1.0 / d.norm_sqr())
+    }
 }
 
 /// Smith-effect mean depth d̄(k), m.

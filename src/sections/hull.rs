@@ -4,7 +4,7 @@
 //! computed by the same sequential code).
 
 use super::coefficients::{MeshKey, RankineCache, SectionSolution, SectionSolver};
-use super::diffraction::{haskind_weights, haskind_with_weights};
+use super::diffraction::{haskind_weights_into, haskind_with_weights};
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
@@ -31,6 +31,14 @@ pub struct StationCoefficients {
     pub wave_amplitude_ratio: Vec<f64>,
     /// a(∞), kg/m.
     pub added_mass_infinite: f64,
+}
+
+/// Reusable buffers of [`HullSections::haskind_window_into`]: the keys and
+/// Haskind panel weights of the distinct meshes met in one window.
+#[derive(Debug, Default)]
+pub struct HaskindScratch {
+    keys: Vec<MeshKey>,
+    weights: Vec<Vec<f64>>,
 }
 
 /// Sectional coefficients of every station of a hull.
@@ -188,29 +196,50 @@ impl HullSections {
         k: f64,
         sin_beta: f64,
     ) -> Vec<Complex64> {
+        let mut out = vec![Complex64::new(0.0, 0.0); frequencies.len()];
+        let mut scratch = HaskindScratch::default();
+        self.haskind_window_into(station, frequencies, k, sin_beta, &mut scratch, &mut out);
+        out
+    }
+
+    /// [`HullSections::haskind_window`] into `out` (one value per
+    /// frequency), with the panel-weight buffers of `scratch` (reused
+    /// from call to call: a strip-theory sweep makes one call per station
+    /// and wave frequency).
+    pub fn haskind_window_into(
+        &self,
+        station: usize,
+        frequencies: std::ops::Range<usize>,
+        k: f64,
+        sin_beta: f64,
+        scratch: &mut HaskindScratch,
+        out: &mut [Complex64],
+    ) {
         let row = &self.solutions[self.shape_of[station]];
         // Weights per distinct mesh, identified by its key (the panel counts
         // alone are ambiguous between a coarse and a refined mesh).
-        let mut cache: Vec<(MeshKey, Vec<f64>)> = Vec::new();
-        let mut out = Vec::with_capacity(frequencies.len());
-        for f in frequencies {
+        scratch.keys.clear();
+        for (f, out) in frequencies.zip(out.iter_mut()) {
             let Some(s) = &row[f] else {
-                out.push(Complex64::new(0.0, 0.0));
+                *out = Complex64::new(0.0, 0.0);
                 continue;
             };
-            let value = s.combine_keyed(|key, r, mesh| {
-                let pos = match cache.iter().position(|(m, _)| *m == key) {
+            *out = s.combine_keyed(|key, r, mesh| {
+                let pos = match scratch.keys.iter().position(|m| *m == key) {
                     Some(i) => i,
                     None => {
-                        cache.push((key, haskind_weights(mesh, k, sin_beta)));
-                        cache.len() - 1
+                        let i = scratch.keys.len();
+                        scratch.keys.push(key);
+                        if scratch.weights.len() == i {
+                            scratch.weights.push(Vec::new());
+                        }
+                        haskind_weights_into(mesh, k, sin_beta, &mut scratch.weights[i]);
+                        i
                     }
                 };
-                haskind_with_weights(&cache[pos].1, &r.potential)
+                haskind_with_weights(&scratch.weights[pos], &r.potential)
             });
-            out.push(value);
         }
-        out
     }
 
     /// The sectional Haskind integral I (see

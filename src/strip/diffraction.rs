@@ -18,8 +18,8 @@
 
 use super::excitation::{incident_phase, station_shapes};
 use super::quadrature::HullQuadrature;
-use crate::interpolation::{Pchip, PchipSampler};
-use crate::sections::hull::HullSections;
+use crate::interpolation::{pchip_slopes_into, HermiteWeights, Pchip, PchipSampler};
+use crate::sections::hull::{HaskindScratch, HullSections};
 use num_complex::Complex64;
 
 /// A wave condition seen by the ship.
@@ -86,11 +86,29 @@ pub fn sectional_diffraction_with_phase(
     let lo = hi.saturating_sub(4);
     let window = &grid[lo..hi];
     let sign = if e.omega_encounter < 0.0 { -1.0 } else { 1.0 };
+    let n = window.len();
+    let at = HermiteWeights::new(window, w_abs);
+    let mut scratch = HaskindScratch::default();
     let integrals = sections.per_shape(|s| {
-        let values = sections.haskind_window(s, lo..hi, e.wavenumber, sin_beta);
-        let r = Pchip::new(window.to_vec(), values.iter().map(|v| v.re).collect());
-        let i = Pchip::new(window.to_vec(), values.iter().map(|v| v.im).collect());
-        (r.at(w_abs), sign * i.at(w_abs))
+        // At most four values: fixed buffers, no allocation per station.
+        let mut values = [Complex64::new(0.0, 0.0); 4];
+        sections.haskind_window_into(
+            s,
+            lo..hi,
+            e.wavenumber,
+            sin_beta,
+            &mut scratch,
+            &mut values[..n],
+        );
+        let part = |f: fn(&Complex64) -> f64| {
+            let (mut y, mut slope) = ([0.0; 4], [0.0; 4]);
+            for (y, v) in y.iter_mut().zip(&values[..n]) {
+                *y = f(v);
+            }
+            pchip_slopes_into(window, &y[..n], &mut slope[..n]);
+            at.combine(&y[..n], &slope[..n])
+        };
+        (part(|v| v.re), sign * part(|v| v.im))
     });
     let (re, im): (Vec<f64>, Vec<f64>) = integrals.into_iter().unzip();
     let (re, im) = (sampler.sample(&re), sampler.sample(&im));

@@ -14,6 +14,7 @@
 //! (PCHIP); the phase factor is applied exactly at the quadrature points.
 
 use super::quadrature::HullQuadrature;
+use crate::elementary::cis_all;
 use crate::interpolation::PchipSampler;
 use crate::sections::froude_krylov::froude_krylov_integral;
 use crate::sections::geometry::SectionShape;
@@ -23,9 +24,9 @@ use num_complex::Complex64;
 /// The incident-wave phase e^{−ik(x − x_mid) cos β} at every point of
 /// `xs` (THEORY.md §6; midship phase origin, see the module doc).
 pub fn incident_phase(k: f64, beta: f64, x_mid: f64, xs: &[f64]) -> Vec<Complex64> {
-    xs.iter()
-        .map(|&x| Complex64::from_polar(1.0, -k * (x - x_mid) * beta.cos()))
-        .collect()
+    let kc = k * beta.cos();
+    let theta: Vec<f64> = xs.iter().map(|&x| -kc * (x - x_mid)).collect();
+    cis_all(&theta)
 }
 
 /// Sectional Froude–Krylov force ρ g F(x) e^{−ik(x − x_mid) cos β} at

@@ -9,6 +9,7 @@
 //! between stations (PCHIP), so ψ_k ψ_l a is integrated exactly).
 
 use crate::beam::DryModes;
+use crate::elementary::weighted_sum;
 use crate::quadrature::GAUSS5;
 use num_complex::Complex64;
 
@@ -25,6 +26,10 @@ pub struct HullQuadrature {
     pub slope: Vec<Vec<f64>>,
     /// Number of zero-weight probe points at the end of the lists.
     pub probes: usize,
+    /// w_q ψ_r(x_q) and w_q ψ_r'(x_q), mode-major (`[r][q]` flattened,
+    /// quadrature points only): the generalized force of a load is then
+    /// one contiguous dot product per mode.
+    weighted: [Vec<f64>; 2],
 }
 
 impl HullQuadrature {
@@ -49,6 +54,7 @@ impl HullQuadrature {
             shape: Vec::new(),
             slope: Vec::new(),
             probes: 0,
+            weighted: [Vec::new(), Vec::new()],
         };
         for w in cuts.windows(2) {
             let h = w[1] - w[0];
@@ -65,6 +71,11 @@ impl HullQuadrature {
                     .push((0..n_modes).map(|r| modes.slope_at(r, x)).collect());
             }
         }
+        q.weighted = [&q.shape, &q.slope].map(|values| {
+            (0..n_modes)
+                .flat_map(|r| values.iter().zip(&q.weight).map(move |(v, w)| w * v[r]))
+                .collect()
+        });
         q
     }
 
@@ -102,20 +113,20 @@ impl HullQuadrature {
     /// −R(x_A) and +R(x_F) (integration by parts);
     /// [`crate::response::loads`] sums it that way.
     pub fn generalized_force(&self, p: &[Complex64], r: Option<&[Complex64]>) -> Vec<Complex64> {
-        let mut f = vec![Complex64::new(0.0, 0.0); self.modes()];
-        for i in 0..self.first_probe() {
-            let (w, psi) = (self.weight[i], &self.shape[i]);
-            let wp = w * p[i];
-            for (fk, psi_k) in f.iter_mut().zip(psi) {
-                *fk += wp * psi_k;
-            }
-            if let Some(r) = r {
-                let wr = w * r[i];
-                for (fk, dpsi_k) in f.iter_mut().zip(&self.slope[i]) {
-                    *fk += wr * dpsi_k;
-                }
+        let n = self.first_probe();
+        let project = |weighted: &[f64], load: &[Complex64]| -> Vec<Complex64> {
+            weighted
+                .chunks_exact(n.max(1))
+                .map(|w_psi| weighted_sum(w_psi, &load[..n]))
+                .collect()
+        };
+        let mut f = project(&self.weighted[0], p);
+        if let Some(r) = r {
+            for (fk, rk) in f.iter_mut().zip(project(&self.weighted[1], r)) {
+                *fk += rk;
             }
         }
+        f.resize(self.modes(), Complex64::new(0.0, 0.0));
         f
     }
 

@@ -1,0 +1,122 @@
+//! Elementary functions over whole arrays, four lanes at a time
+//! (`wide::f64x4`): the complex exponentials of the wave exponents
+//! e^{kz + iky sin β} on a section contour and the incident-wave phases
+//! e^{−ik(x − x_m) cos β} along the hull, which the strip-theory assembly
+//! evaluates tens of thousands of times per frequency.
+//!
+//! e^{a + ib} = e^a (cos b + i sin b), with `wide`'s exp and sin_cos
+//! (Cephes/VCL polynomials after range reduction, ≈ 1 ulp; the tests
+//! below find ≤ 4e-16 relative against `num_complex` on the arguments
+//! met here). Lanes beyond a multiple of four use the scalar functions.
+//! [`weighted_sum`] is the real-weighted complex dot product of the
+//! Haskind integrals and the generalized forces, with independent partial
+//! sums.
+
+use num_complex::Complex64;
+use wide::f64x4;
+
+/// The real and imaginary parts of e^{a_i + i b_i} for four lanes.
+#[inline]
+pub fn exp4_parts(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    let modulus = f64x4::from(a).exp();
+    let (sin, cos) = f64x4::from(b).sin_cos();
+    ((modulus * cos).to_array(), (modulus * sin).to_array())
+}
+
+/// e^{iθ_i} for every θ_i of `theta`.
+pub fn cis_all(theta: &[f64]) -> Vec<Complex64> {
+    let mut out = Vec::with_capacity(theta.len());
+    let mut chunks = theta.chunks_exact(4);
+    for t in &mut chunks {
+        let (sin, cos) = f64x4::from([t[0], t[1], t[2], t[3]]).sin_cos();
+        out.extend(lanes(cos, sin));
+    }
+    out.extend(
+        chunks
+            .remainder()
+            .iter()
+            .map(|t| Complex64::from_polar(1.0, *t)),
+    );
+    out
+}
+
+/// Σ w_i z_i of real weights and complex values (the shorter length),
+/// summed in four interleaved partial sums: independent additions that
+/// the processor overlaps (a single running sum is one long dependency
+/// chain). The rounding differs from a sequential sum by O(ε Σ|w z|).
+pub fn weighted_sum(w: &[f64], z: &[Complex64]) -> Complex64 {
+    let n = w.len().min(z.len());
+    let (w, z) = (&w[..n], &z[..n]);
+    let mut re = [0.0; 4];
+    let mut im = [0.0; 4];
+    let (wc, zc) = (w.chunks_exact(4), z.chunks_exact(4));
+    let (wr, zr) = (wc.remainder(), zc.remainder());
+    for (w, z) in wc.zip(zc) {
+        for l in 0..4 {
+            re[l] += w[l] * z[l].re;
+            im[l] += w[l] * z[l].im;
+        }
+    }
+    for (l, (w, z)) in wr.iter().zip(zr).enumerate() {
+        re[l] += w * z.re;
+        im[l] += w * z.im;
+    }
+    Complex64::new(
+        (re[0] + re[1]) + (re[2] + re[3]),
+        (im[0] + im[1]) + (im[2] + im[3]),
+    )
+}
+
+#[inline]
+fn lanes(re: f64x4, im: f64x4) -> [Complex64; 4] {
+    let (re, im) = (re.to_array(), im.to_array());
+    [0, 1, 2, 3].map(|l| Complex64::new(re[l], im[l]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weighted_sum_equals_the_sequential_sum() {
+        for n in [0, 1, 3, 4, 7, 33] {
+            let w: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+            let z: Vec<Complex64> = (0..n)
+                .map(|i| Complex64::new(i as f64, 1.0 - 0.5 * i as f64))
+                .collect();
+            let sequential: Complex64 = w.iter().zip(&z).map(|(w, z)| z * *w).sum();
+            assert!((weighted_sum(&w, &z) - sequential).norm() <= 1e-13 * (1.0 + n as f64));
+        }
+    }
+
+    /// Against `num_complex` (libm) over the arguments of the wave
+    /// exponents: Re from −800 (underflow to 0) to 0, |Im| up to 400; and
+    /// a length that leaves a scalar remainder.
+    #[test]
+    fn agree_with_the_scalar_functions() {
+        let z: Vec<Complex64> = (0..4003)
+            .map(|i| {
+                let t = i as f64 / 4002.0;
+                Complex64::new(-800.0 * t * t, 400.0 * (2.0 * t - 1.0) * (7.0 * t).cos())
+            })
+            .collect();
+        for z in &z {
+            let ([re, ..], [im, ..]) = exp4_parts([z.re, 0.0, -1.0, 2.0], [z.im, 1.0, 0.0, 0.5]);
+            let (e, exact) = (Complex64::new(re, im), z.exp());
+            assert!(
+                (e - exact).norm() <= 4e-16 * exact.norm() + 1e-300,
+                "{z}: {e} vs {exact}"
+            );
+        }
+        // All four lanes, and the scalar remainder of cis_all.
+        let (re, im) = exp4_parts([0.0, -1.0, -2.0, -3.0], [4.0, 5.0, 6.0, 7.0]);
+        for l in 0..4 {
+            let exact = Complex64::new(-(l as f64), 4.0 + l as f64).exp();
+            assert!((Complex64::new(re[l], im[l]) - exact).norm() <= 4e-16 * exact.norm());
+        }
+        let theta: Vec<f64> = z.iter().map(|z| z.im).collect();
+        for (c, t) in cis_all(&theta).iter().zip(&theta) {
+            assert!((c - Complex64::from_polar(1.0, *t)).norm() <= 4e-16, "{t}");
+        }
+    }
+}
