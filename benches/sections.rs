@@ -93,7 +93,7 @@ fn section(c: &mut Criterion) {
         b.iter(|| {
             points
                 .iter()
-                .map(|&z| springing::sections::e1_table::WaveTerms::new(black_box(z)).g_integral)
+                .map(|&z| springing::sections::wave_terms::WaveTerms::new(black_box(z)).g_integral)
                 .sum::<Complex64>()
         })
     });

@@ -67,10 +67,93 @@ pub fn weighted_sum(w: &[f64], z: &[Complex64]) -> Complex64 {
     )
 }
 
+/// Four complex numbers in structure-of-arrays form, for arithmetic on
+/// all four lanes at once.
+#[derive(Debug, Clone, Copy)]
+pub struct Complex4 {
+    /// Real parts.
+    pub re: f64x4,
+    /// Imaginary parts.
+    pub im: f64x4,
+}
+
+impl Complex4 {
+    /// The same value in every lane.
+    #[inline]
+    pub fn splat(z: Complex64) -> Complex4 {
+        Complex4 {
+            re: f64x4::splat(z.re),
+            im: f64x4::splat(z.im),
+        }
+    }
+
+    /// From four values.
+    #[inline]
+    pub fn from_lanes(z: [Complex64; 4]) -> Complex4 {
+        Complex4 {
+            re: f64x4::from([z[0].re, z[1].re, z[2].re, z[3].re]),
+            im: f64x4::from([z[0].im, z[1].im, z[2].im, z[3].im]),
+        }
+    }
+
+    /// The four values.
+    #[inline]
+    pub fn to_lanes(self) -> [Complex64; 4] {
+        lanes(self.re, self.im)
+    }
+
+    /// Product with another four.
+    #[inline]
+    pub fn mul(self, o: Complex4) -> Complex4 {
+        Complex4 {
+            re: self.re * o.re - self.im * o.im,
+            im: self.re * o.im + self.im * o.re,
+        }
+    }
+
+    /// Sum with another four.
+    #[inline]
+    pub fn add(self, o: Complex4) -> Complex4 {
+        Complex4 {
+            re: self.re + o.re,
+            im: self.im + o.im,
+        }
+    }
+
+    /// Product with a real scalar.
+    #[inline]
+    pub fn scale(self, s: f64) -> Complex4 {
+        Complex4 {
+            re: self.re * s,
+            im: self.im * s,
+        }
+    }
+
+    /// |z|² of every lane.
+    #[inline]
+    pub fn norm_sqr(self) -> f64x4 {
+        self.re * self.re + self.im * self.im
+    }
+
+    /// The complex conjugates.
+    #[inline]
+    pub fn conj(self) -> Complex4 {
+        Complex4 {
+            re: self.re,
+            im: -self.im,
+        }
+    }
+}
+
 #[inline]
 fn lanes(re: f64x4, im: f64x4) -> [Complex64; 4] {
     let (re, im) = (re.to_array(), im.to_array());
-    [0, 1, 2, 3].map(|l| Complex64::new(re[l], im[l]))
+    [
+        Complex64::new(re[0], im[0]),
+        Complex64::new(re[1], im[1]),
+        Complex64::new(re[2], im[2]),
+        Complex64::new(re[3], im[3]),
+    ]
 }
 
 #[cfg(test)]

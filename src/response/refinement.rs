@@ -65,7 +65,11 @@ pub fn resonance_cluster(omega: f64, zeta: f64) -> Vec<f64> {
 
 /// New wave frequencies that bisect the two intervals next to the
 /// sampled maximum at index `peak` of the sorted `omega_wave`, if they are
-/// wider than `width` (in encounter frequency, via `encounter`).
+/// wider than `width` (in encounter frequency, via `encounter`). The
+/// comparison has a relative margin of 1e-6: the cluster's spacing at the
+/// peak is exactly `width` (0.05 ζ ω_r), and without the margin rounding
+/// in the map to wave frequencies and back would decide whether such an
+/// interval is split.
 pub fn peak_refinement(
     omega_wave: &[f64],
     peak: usize,
@@ -78,7 +82,7 @@ pub fn peak_refinement(
             continue;
         }
         let (wa, wb) = (omega_wave[a], omega_wave[b]);
-        if (encounter(wb) - encounter(wa)).abs() > width {
+        if (encounter(wb) - encounter(wa)).abs() > width * (1.0 + 1e-6) {
             out.push(0.5 * (wa + wb));
         }
     }

@@ -40,9 +40,9 @@
 //! (K L below [`SHORT_PANEL`]) the end differences would cancel, and the
 //! panel is integrated by Gauss quadrature of R instead.
 
-use super::e1_table::WaveTerms;
 use super::green::regular_part;
 use super::panel::{LocalCoordinates, Panel};
+use super::wave_terms::WaveTerms;
 use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
 use num_complex::Complex64;
 
@@ -178,33 +178,74 @@ fn log_panel(p: [f64; 2], panel: &Panel, [ln_a, ln_b]: [f64; 2], on_panel: bool)
 }
 
 /// ∫ R over every source panel and its mirror seen from `p` (the
-/// frequency-dependent part, wavenumber `k` > 0).
+/// frequency-dependent part, wavenumber `k` > 0). The wave terms of all
+/// distinct panel ends (consecutive panels share one) and of their mirror
+/// images are evaluated first, four at a time ([`WaveTerms::new4`]).
 pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
-    let mut ends = [VertexMemo::default(), VertexMemo::default()];
-    let vertex = |q: [f64; 2]| wave_terms(k, p, q);
+    let (vertices, ends) = shared_vertices(sources);
+    let direct = vertices.iter().map(|&q| wave_argument(k, p, q));
+    let mirrored = vertices.iter().map(|&q| wave_argument(k, p, [-q[0], q[1]]));
+    let arguments: Vec<Complex64> = direct.chain(mirrored).collect();
+    let mut terms = Vec::with_capacity(arguments.len() + 3);
+    for chunk in arguments.chunks(4) {
+        let mut z = [Complex64::new(0.0, 0.0); 4];
+        z[..chunk.len()].copy_from_slice(chunk);
+        terms.extend_from_slice(&WaveTerms::new4(z)[..chunk.len()]);
+    }
+    let (direct, mirrored) = terms.split_at(vertices.len());
     let two_ln_k = 2.0 * k.ln();
     sources
         .iter()
-        .map(|source| {
+        .zip(&ends)
+        .map(|(source, &[a, b])| {
             let mut out = Influence::ZERO;
-            let halves = [**source, source.mirrored_in_centreplane()];
-            for (half, memo) in halves.iter().zip(&mut ends) {
+            // The mirror image runs from the image of b to that of a.
+            let halves = [
+                (**source, direct[a], direct[b]),
+                (source.mirrored_in_centreplane(), mirrored[b], mirrored[a]),
+            ];
+            for (half, va, vb) in halves {
                 if k * half.length() < SHORT_PANEL {
-                    out.add(wave_panel_quadrature(k, p, half));
-                    continue;
+                    out.add(wave_panel_quadrature(k, p, &half));
+                } else {
+                    out.add(wave_panel(k, two_ln_k, p, &half, va, vb));
                 }
-                let [va, vb] = memo.ends(half, vertex);
-                out.add(wave_panel(k, two_ln_k, p, half, va, vb));
             }
             out
         })
         .collect()
 }
 
+/// The distinct ends of a chain of panels (a panel starting where the
+/// previous one ended shares that vertex) and each panel's [a, b] indices.
+fn shared_vertices(sources: &[&Panel]) -> (Vec<[f64; 2]>, Vec<[usize; 2]>) {
+    let mut vertices: Vec<[f64; 2]> = Vec::with_capacity(sources.len() + 2);
+    let ends = sources
+        .iter()
+        .map(|panel| {
+            let a = match vertices.last() {
+                Some(&last) if last == panel.a => vertices.len() - 1,
+                _ => {
+                    vertices.push(panel.a);
+                    vertices.len() - 1
+                }
+            };
+            vertices.push(panel.b);
+            [a, vertices.len() - 1]
+        })
+        .collect();
+    (vertices, ends)
+}
+
+/// w = K(z + z_Q + i|y − y_Q|) of vertex `q` seen from `p`.
+fn wave_argument(k: f64, p: [f64; 2], q: [f64; 2]) -> Complex64 {
+    Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs())
+}
+
 /// The wave-part antiderivatives at vertex `q` seen from `p`, at
 /// w = K(z + z_Q + i|y − y_Q|).
 fn wave_terms(k: f64, p: [f64; 2], q: [f64; 2]) -> WaveTerms {
-    WaveTerms::new(Complex64::new(k * (p[1] + q[1]), k * (p[0] - q[0]).abs()))
+    WaveTerms::new(wave_argument(k, p, q))
 }
 
 /// The closed-form wave part of one panel from its end values, split

@@ -5,6 +5,9 @@
 //! stage.
 //!
 //! - [`e1`]: complex exponential integral e^z E1(z);
+//! - [`e1_table`]: its fast evaluation from a grid of Taylor centres;
+//! - [`wave_terms`]: e^z E1(z) and the two antiderivatives the panel
+//!   integrals need, four points at a time;
 //! - [`green`]: deep-water 2-D pulsating source and its regular part;
 //! - [`panel`]: straight panels and closed-form log integrals;
 //! - [`influence`]: rows of panel influence coefficients in closed form;
@@ -31,3 +34,4 @@ pub mod lewis;
 pub mod multipole;
 pub mod panel;
 pub mod radiation;
+pub mod wave_terms;

@@ -1,0 +1,364 @@
+//! The functions the closed-form panel integrals of the free-surface Green
+//! function need at a point z ([`super::influence`]; THEORY.md §4):
+//! g = e^z E1(z), its antiderivative F = g + ln z (F' = g since
+//! g' = g − 1/z), F's antiderivative G = g + (1 + z) ln z − z, and e^{z̄};
+//! four points at a time.
+//!
+//! Three regions of the quadrant Re z ≤ 0 ≤ Im z where the Green function
+//! needs them:
+//! - **on the grid** of [`super::e1_table`] (|z| ≥ 1.5 inside the extent):
+//!   one Taylor series about the nearest node, g(w₀ + d) = Σ cₙ dⁿ, gives
+//!   F = F(w₀) + Σ cₙ dⁿ⁺¹/(n+1) and G = G(w₀) + F(w₀) d +
+//!   Σ cₙ dⁿ⁺²/((n+1)(n+2)); e^{z̄} = e^{w̄₀} e^{d̄};
+//! - **near zero** (0 < |z| < 1.5): the power series
+//!   E1 = −γ − ln z − Σ (−z)ⁿ/(n n!), then g = e^z E1, F = g + ln z,
+//!   G = F + z ln z − z (≈ 20 terms to 1e-12);
+//! - elsewhere (z = 0, Im z < 0, beyond the extent): one at a time by
+//!   [`WaveTerms::direct`] (continued fraction or asymptotic series of
+//!   [`super::e1`]).
+//!
+//! The first two run on four lanes at once ([`crate::elementary::Complex4`]);
+//! a group of four mixing regions evaluates each region's lanes together.
+//! Tests check every path against the direct evaluation to 2e-12.
+
+use super::e1::{e1_series_with_log, exp_e1_to, uses_series, EULER_GAMMA};
+use super::e1_table::{gather, on_grid, Expansion, TABLE_MIN, TOLERANCE};
+use crate::elementary::Complex4;
+use num_complex::Complex64;
+use wide::{f64x4, CmpEq, CmpLe, CmpLt};
+
+/// g = e^z E1(z), F, G and e^{z̄} at one point z (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveTerms {
+    /// g(z) = e^z E1(z).
+    pub exp_e1: Complex64,
+    /// F(z) = e^z E1(z) + ln z (→ −γ as z → 0).
+    pub f_integral: Complex64,
+    /// G(z) = e^z E1(z) + (1 + z) ln z − z (→ −γ as z → 0).
+    pub g_integral: Complex64,
+    /// e^{z̄}.
+    pub wave: Complex64,
+}
+
+impl WaveTerms {
+    /// All four at `z` to ≈1e-12 relative.
+    pub fn new(z: Complex64) -> WaveTerms {
+        match Region::of(z) {
+            Region::Grid => Self::on_grid4([z; 4])[0],
+            Region::Near => Self::near4([z; 4])[0],
+            Region::Other => Self::other(z),
+        }
+    }
+
+    /// [`WaveTerms::new`] of four points at once: the lanes of each
+    /// region together (a stand-in point fills the other lanes).
+    pub fn new4(z: [Complex64; 4]) -> [WaveTerms; 4] {
+        let region = z.map(Region::of);
+        if region == [Region::Grid; 4] {
+            return Self::on_grid4(z);
+        }
+        let mut out = [WaveTerms::ZERO; 4];
+        let fill = |kind: Region, stand_in: Complex64| {
+            [0, 1, 2, 3].map(|l| if region[l] == kind { z[l] } else { stand_in })
+        };
+        if region.contains(&Region::Grid) {
+            let grid = Self::on_grid4(fill(Region::Grid, Complex64::new(-TABLE_MIN, TABLE_MIN)));
+            copy_lanes(&mut out, &grid, &region, Region::Grid);
+        }
+        if region.contains(&Region::Near) {
+            let near = Self::near4(fill(Region::Near, Complex64::new(-0.5, 0.5)));
+            copy_lanes(&mut out, &near, &region, Region::Near);
+        }
+        for l in (0..4).filter(|&l| region[l] == Region::Other) {
+            out[l] = Self::other(z[l]);
+        }
+        out
+    }
+
+    const ZERO: WaveTerms = WaveTerms {
+        exp_e1: Complex64::new(0.0, 0.0),
+        f_integral: Complex64::new(0.0, 0.0),
+        g_integral: Complex64::new(0.0, 0.0),
+        wave: Complex64::new(0.0, 0.0),
+    };
+
+    /// A point neither on the grid nor near zero: the conjugate of the
+    /// upper half-plane, else the direct evaluation.
+    fn other(z: Complex64) -> WaveTerms {
+        if z.im < 0.0 {
+            WaveTerms::new(z.conj()).conjugate()
+        } else {
+            WaveTerms::direct(z, TOLERANCE)
+        }
+    }
+
+    /// [`WaveTerms::new4`] of four points on the grid (Im z ≥ 0).
+    fn on_grid4(z: [Complex64; 4]) -> [WaveTerms; 4] {
+        let Expansion {
+            nodes,
+            d,
+            g,
+            over_1,
+            over_2,
+        } = Expansion::about_nearest_nodes(z);
+        let node_f = gather(&nodes, |n| n.f_integral);
+        let f_integral = node_f.add(over_1.mul(d));
+        let g_integral = gather(&nodes, |n| n.g_integral)
+            .add(node_f.mul(d))
+            .add(over_2.mul(d).mul(d));
+        // e^{d̄} = Σ d̄ⁿ/n! to n = 8 (|d| ≤ h/√2 = 0.088: the first omitted
+        // term is below 1e-15), by Estrin's scheme (short dependency chain).
+        let x = d.conj();
+        let x2 = x.mul(x);
+        let x4 = x2.mul(x2);
+        let real = |a: f64| Complex4::splat(Complex64::new(a, 0.0));
+        let low = real(1.0)
+            .add(x)
+            .add(x2.mul(real(0.5).add(x.scale(1.0 / 6.0))));
+        let high = real(1.0 / 24.0)
+            .add(x.scale(1.0 / 120.0))
+            .add(x2.mul(real(1.0 / 720.0).add(x.scale(1.0 / 5040.0))));
+        let exp_d = low.add(x4.mul(high.add(x4.scale(1.0 / 40320.0))));
+        let wave = gather(&nodes, |n| n.wave).mul(exp_d);
+        lanes_of(g, f_integral, g_integral, wave)
+    }
+
+    /// [`WaveTerms::new4`] of four points with 0 < |z| < 1.5, Im z ≥ 0:
+    /// the power series of E1 on four lanes, run until every lane has
+    /// converged, with ln z and e^z from `wide`.
+    fn near4(z: [Complex64; 4]) -> [WaveTerms; 4] {
+        let z = Complex4::from_lanes(z);
+        // Principal branch, Im ln z = +π on the negative real axis (from
+        // above, also for a signed zero).
+        let on_cut = z.im.cmp_eq(f64x4::ZERO) & z.re.cmp_lt(f64x4::ZERO);
+        let ln_z = Complex4 {
+            re: z.norm_sqr().ln() * 0.5,
+            im: on_cut.blend(f64x4::splat(std::f64::consts::PI), z.im.atan2(z.re)),
+        };
+        let minus_z = z.scale(-1.0);
+        let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
+        let mut power = Complex4::splat(Complex64::new(1.0, 0.0)); // (−z)ⁿ/n!
+        let mut sum = Complex4::splat(Complex64::new(0.0, 0.0));
+        for n in 1..200 {
+            let inverse = 1.0 / n as f64;
+            power = power.mul(minus_z).scale(inverse);
+            let term = power.scale(inverse);
+            sum = sum.add(term);
+            if term.norm_sqr().cmp_le(tolerance * sum.norm_sqr()).all() {
+                break;
+            }
+        }
+        let e1 = Complex4::splat(Complex64::new(-EULER_GAMMA, 0.0))
+            .add(ln_z.scale(-1.0))
+            .add(sum.scale(-1.0));
+        let modulus = z.re.exp();
+        let (sin, cos) = z.im.sin_cos();
+        let exp_z = Complex4 {
+            re: modulus * cos,
+            im: modulus * sin,
+        };
+        let g = e1.mul(exp_z);
+        let f_integral = g.add(ln_z);
+        let g_integral = f_integral.add(z.mul(ln_z)).add(z.scale(-1.0));
+        lanes_of(g, f_integral, g_integral, exp_z.conj())
+    }
+
+    /// Direct evaluation (series / continued fraction / asymptotic
+    /// expansion truncated at `tolerance`, and the elementary functions).
+    pub fn direct(z: Complex64, tolerance: f64) -> WaveTerms {
+        if z.norm_sqr() == 0.0 {
+            let limit = Complex64::new(-EULER_GAMMA, 0.0);
+            return WaveTerms {
+                exp_e1: Complex64::new(f64::INFINITY, 0.0),
+                f_integral: limit,
+                g_integral: limit,
+                wave: Complex64::new(1.0, 0.0),
+            };
+        }
+        // Principal branch, Im ln z = +π on the negative real axis (from
+        // above, also for a signed zero).
+        let arg = if z.im == 0.0 && z.re < 0.0 {
+            std::f64::consts::PI
+        } else {
+            z.im.atan2(z.re)
+        };
+        let ln_z = Complex64::new(0.5 * z.norm_sqr().ln(), arg);
+        // One e^z serves g (by the series) and e^{z̄} = conj(e^z); one ln z
+        // serves the series, F and G.
+        let exp_z = z.exp();
+        let g = if uses_series(z) {
+            e1_series_with_log(z, ln_z, tolerance) * exp_z
+        } else {
+            exp_e1_to(z, tolerance)
+        };
+        let f_integral = g + ln_z;
+        WaveTerms {
+            exp_e1: g,
+            f_integral,
+            g_integral: f_integral + z * ln_z - z,
+            wave: exp_z.conj(),
+        }
+    }
+
+    fn conjugate(self) -> WaveTerms {
+        WaveTerms {
+            exp_e1: self.exp_e1.conj(),
+            f_integral: self.f_integral.conj(),
+            g_integral: self.g_integral.conj(),
+            wave: self.wave.conj(),
+        }
+    }
+}
+
+/// Where a point is evaluated (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Region {
+    Grid,
+    Near,
+    Other,
+}
+
+impl Region {
+    fn of(z: Complex64) -> Region {
+        if z.im < 0.0 {
+            Region::Other
+        } else if on_grid(z) {
+            Region::Grid
+        } else if z.norm_sqr() < TABLE_MIN * TABLE_MIN && z.norm_sqr() > 0.0 {
+            Region::Near
+        } else {
+            Region::Other
+        }
+    }
+}
+
+/// Copies the lanes of `region` `kind` from `from` into `out`.
+fn copy_lanes(out: &mut [WaveTerms; 4], from: &[WaveTerms; 4], region: &[Region; 4], kind: Region) {
+    for l in (0..4).filter(|&l| region[l] == kind) {
+        out[l] = from[l];
+    }
+}
+
+/// Four [`WaveTerms`] from their four-lane parts.
+fn lanes_of(g: Complex4, f: Complex4, big_g: Complex4, wave: Complex4) -> [WaveTerms; 4] {
+    let (g, f, big_g, wave) = (
+        g.to_lanes(),
+        f.to_lanes(),
+        big_g.to_lanes(),
+        wave.to_lanes(),
+    );
+    let lane = |l: usize| WaveTerms {
+        exp_e1: g[l],
+        f_integral: f[l],
+        g_integral: big_g[l],
+        wave: wave[l],
+    };
+    [lane(0), lane(1), lane(2), lane(3)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sections::e1::exp_e1;
+
+    /// Groups of four mixing every region (grid, near zero, the lower
+    /// half-plane, beyond the extent, zero itself) against the direct
+    /// evaluation of each point: 2e-12.
+    #[test]
+    fn mixed_groups_of_four_agree_with_direct_evaluation() {
+        let points: Vec<Complex64> = (0..400)
+            .map(|i| {
+                let t = i as f64 / 399.0;
+                match i % 5 {
+                    0 => Complex64::new(-0.02 - 1.4 * t, 1.2 * (1.0 - t)),
+                    1 => Complex64::new(-20.0 * t - 1.0, 30.0 * t + 0.5),
+                    2 => Complex64::new(-3.0 * t, -2.0 - t),
+                    3 => Complex64::new(-60.0 * t, 55.0),
+                    _ => Complex64::new(-1.49 * t, 0.0),
+                }
+            })
+            .collect();
+        for chunk in points.chunks(4) {
+            let z = [chunk[0], chunk[1], chunk[2], chunk[3]];
+            for (fast, z) in WaveTerms::new4(z).iter().zip(z) {
+                let full = WaveTerms::direct(z, 1e-17);
+                for (u, v) in [
+                    (fast.exp_e1, full.exp_e1),
+                    (fast.f_integral, full.f_integral),
+                    (fast.g_integral, full.g_integral),
+                    (fast.wave, full.wave),
+                ] {
+                    assert!(
+                        (u - v).norm() <= 2e-12 * v.norm().max(1e-300),
+                        "{z}: {u} vs {v}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The grid evaluation of all four terms against the direct one, over
+    /// the quadrant and across the grid boundary (|z| = 1.5).
+    #[test]
+    fn wave_terms_agree_with_direct_evaluation() {
+        let mut worst: f64 = 0.0;
+        for a in 0..=120 {
+            for b in 0..=120 {
+                let z = Complex64::new(-0.4 * a as f64 - 0.031, 0.4 * b as f64 + 0.017);
+                let (fast, full) = (WaveTerms::new(z), WaveTerms::direct(z, 1e-17));
+                for (u, v) in [
+                    (fast.exp_e1, full.exp_e1),
+                    (fast.f_integral, full.f_integral),
+                    (fast.g_integral, full.g_integral),
+                    (fast.wave, full.wave),
+                ] {
+                    worst = worst.max((u - v).norm() / v.norm());
+                }
+            }
+        }
+        assert!(worst < 2e-12, "{worst}");
+        // F and G are the antiderivatives: central differences, on the grid
+        // and in the directly evaluated disc (series path).
+        for z in [
+            Complex64::new(-3.3, 2.2),
+            Complex64::new(-0.4, 0.3),
+            Complex64::new(0.2, 0.9),
+        ] {
+            let h = 1e-5;
+            let at = |dz: f64| WaveTerms::new(z + dz);
+            let df = (at(h).f_integral - at(-h).f_integral) / (2.0 * h);
+            let dg = (at(h).g_integral - at(-h).g_integral) / (2.0 * h);
+            assert!(
+                (df - at(0.0).exp_e1).norm() < 1e-6 && (dg - at(0.0).f_integral).norm() < 1e-6,
+                "{z}"
+            );
+        }
+        // The direct path (shared ln z and e^z) against the independent
+        // full-precision e^z E1(z) (checked against a 40-digit table) and
+        // e^{z̄}.
+        for z in [
+            Complex64::new(-0.3, 0.1),
+            Complex64::new(-1.7, 0.4),
+            Complex64::new(-4.0, 1.0),
+            Complex64::new(-9.0, 3.0),
+            Complex64::new(-2.0, 0.0),
+            Complex64::new(-0.5, -0.7),
+        ] {
+            let d = WaveTerms::direct(z, 1e-17);
+            assert!(
+                (d.exp_e1 - exp_e1(z)).norm() < 1e-13 * exp_e1(z).norm(),
+                "{z}"
+            );
+            assert!(
+                (d.wave - z.conj().exp()).norm() < 1e-15 * z.conj().exp().norm(),
+                "{z}"
+            );
+        }
+        // Limits at 0 and the conjugate half-plane.
+        let zero = WaveTerms::new(Complex64::new(0.0, 0.0));
+        assert!((zero.f_integral.re + EULER_GAMMA).abs() < 1e-15);
+        let below = WaveTerms::new(Complex64::new(-2.0, -5.0));
+        let above = WaveTerms::new(Complex64::new(-2.0, 5.0));
+        assert!((below.g_integral - above.g_integral.conj()).norm() < 1e-14);
+    }
+}
