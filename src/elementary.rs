@@ -102,33 +102,6 @@ impl Complex4 {
         lanes(self.re, self.im)
     }
 
-    /// Product with another four.
-    #[inline]
-    pub fn mul(self, o: Complex4) -> Complex4 {
-        Complex4 {
-            re: self.re * o.re - self.im * o.im,
-            im: self.re * o.im + self.im * o.re,
-        }
-    }
-
-    /// Sum with another four.
-    #[inline]
-    pub fn add(self, o: Complex4) -> Complex4 {
-        Complex4 {
-            re: self.re + o.re,
-            im: self.im + o.im,
-        }
-    }
-
-    /// Product with a real scalar.
-    #[inline]
-    pub fn scale(self, s: f64) -> Complex4 {
-        Complex4 {
-            re: self.re * s,
-            im: self.im * s,
-        }
-    }
-
     /// |z|² of every lane.
     #[inline]
     pub fn norm_sqr(self) -> f64x4 {
@@ -141,6 +114,61 @@ impl Complex4 {
         Complex4 {
             re: self.re,
             im: -self.im,
+        }
+    }
+}
+
+impl std::ops::Add for Complex4 {
+    type Output = Complex4;
+    #[inline]
+    fn add(self, o: Complex4) -> Complex4 {
+        Complex4 {
+            re: self.re + o.re,
+            im: self.im + o.im,
+        }
+    }
+}
+
+impl std::ops::Sub for Complex4 {
+    type Output = Complex4;
+    #[inline]
+    fn sub(self, o: Complex4) -> Complex4 {
+        Complex4 {
+            re: self.re - o.re,
+            im: self.im - o.im,
+        }
+    }
+}
+
+impl std::ops::Neg for Complex4 {
+    type Output = Complex4;
+    #[inline]
+    fn neg(self) -> Complex4 {
+        Complex4 {
+            re: -self.re,
+            im: -self.im,
+        }
+    }
+}
+
+impl std::ops::Mul for Complex4 {
+    type Output = Complex4;
+    #[inline]
+    fn mul(self, o: Complex4) -> Complex4 {
+        Complex4 {
+            re: self.re * o.re - self.im * o.im,
+            im: self.re * o.im + self.im * o.re,
+        }
+    }
+}
+
+impl std::ops::Mul<f64> for Complex4 {
+    type Output = Complex4;
+    #[inline]
+    fn mul(self, s: f64) -> Complex4 {
+        Complex4 {
+            re: self.re * s,
+            im: self.im * s,
         }
     }
 }

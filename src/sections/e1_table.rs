@@ -175,10 +175,7 @@ impl Expansion {
         let w0 = Complex4::from_lanes([w00, w01, w02, w03]);
         let nodes = [n0, n1, n2, n3];
         let z = Complex4::from_lanes(z);
-        let d = Complex4 {
-            re: z.re - w0.re,
-            im: z.im - w0.im,
-        };
+        let d = z - w0;
         // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀ = −w̄₀/|w₀|², and the terms
         // eₙ = cₙ dⁿ: the coefficient, mⁿ and dⁿ recurrences are
         // independent of each other (short dependency chains), with
@@ -191,16 +188,16 @@ impl Expansion {
         let one = Complex4::splat(Complex64::new(1.0, 0.0));
         let mut c = gather(&nodes, |n| n.g);
         let (mut m_n, mut d_n) = (one, one);
-        let (mut g, mut over_1, mut over_2) = (c, c, c.scale(0.5));
+        let (mut g, mut over_1, mut over_2) = (c, c, c * 0.5);
         let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
         for n in 1..RECIPROCALS.len() - 2 {
-            m_n = m_n.mul(m);
-            d_n = d_n.mul(d);
-            c = c.add(m_n).scale(RECIPROCALS[n]);
-            let term = c.mul(d_n);
-            g = g.add(term);
-            over_1 = over_1.add(term.scale(RECIPROCALS[n + 1]));
-            over_2 = over_2.add(term.scale(RECIPROCALS[n + 1] * RECIPROCALS[n + 2]));
+            m_n = m_n * m;
+            d_n = d_n * d;
+            c = (c + m_n) * RECIPROCALS[n];
+            let term = c * d_n;
+            g = g + term;
+            over_1 = over_1 + term * RECIPROCALS[n + 1];
+            over_2 = over_2 + term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
             if term.norm_sqr().cmp_le(tolerance * g.norm_sqr()).all() {
                 break;
             }

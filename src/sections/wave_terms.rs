@@ -102,24 +102,19 @@ impl WaveTerms {
             over_2,
         } = Expansion::about_nearest_nodes(z);
         let node_f = gather(&nodes, |n| n.f_integral);
-        let f_integral = node_f.add(over_1.mul(d));
-        let g_integral = gather(&nodes, |n| n.g_integral)
-            .add(node_f.mul(d))
-            .add(over_2.mul(d).mul(d));
+        let f_integral = node_f + over_1 * d;
+        let g_integral = gather(&nodes, |n| n.g_integral) + node_f * d + over_2 * d * d;
         // e^{d̄} = Σ d̄ⁿ/n! to n = 8 (|d| ≤ h/√2 = 0.088: the first omitted
         // term is below 1e-15), by Estrin's scheme (short dependency chain).
         let x = d.conj();
-        let x2 = x.mul(x);
-        let x4 = x2.mul(x2);
+        let x2 = x * x;
+        let x4 = x2 * x2;
         let real = |a: f64| Complex4::splat(Complex64::new(a, 0.0));
-        let low = real(1.0)
-            .add(x)
-            .add(x2.mul(real(0.5).add(x.scale(1.0 / 6.0))));
-        let high = real(1.0 / 24.0)
-            .add(x.scale(1.0 / 120.0))
-            .add(x2.mul(real(1.0 / 720.0).add(x.scale(1.0 / 5040.0))));
-        let exp_d = low.add(x4.mul(high.add(x4.scale(1.0 / 40320.0))));
-        let wave = gather(&nodes, |n| n.wave).mul(exp_d);
+        let low = real(1.0) + x + x2 * (real(0.5) + x * (1.0 / 6.0));
+        let high =
+            real(1.0 / 24.0) + x * (1.0 / 120.0) + x2 * (real(1.0 / 720.0) + x * (1.0 / 5040.0));
+        let exp_d = low + x4 * (high + x4 * (1.0 / 40320.0));
+        let wave = gather(&nodes, |n| n.wave) * exp_d;
         lanes_of(g, f_integral, g_integral, wave)
     }
 
@@ -135,31 +130,29 @@ impl WaveTerms {
             re: z.norm_sqr().ln() * 0.5,
             im: on_cut.blend(f64x4::splat(std::f64::consts::PI), z.im.atan2(z.re)),
         };
-        let minus_z = z.scale(-1.0);
+        let minus_z = -z;
         let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
         let mut power = Complex4::splat(Complex64::new(1.0, 0.0)); // (−z)ⁿ/n!
         let mut sum = Complex4::splat(Complex64::new(0.0, 0.0));
         for n in 1..200 {
             let inverse = 1.0 / n as f64;
-            power = power.mul(minus_z).scale(inverse);
-            let term = power.scale(inverse);
-            sum = sum.add(term);
+            power = power * minus_z * inverse;
+            let term = power * inverse;
+            sum = sum + term;
             if term.norm_sqr().cmp_le(tolerance * sum.norm_sqr()).all() {
                 break;
             }
         }
-        let e1 = Complex4::splat(Complex64::new(-EULER_GAMMA, 0.0))
-            .add(ln_z.scale(-1.0))
-            .add(sum.scale(-1.0));
+        let e1 = Complex4::splat(Complex64::new(-EULER_GAMMA, 0.0)) - ln_z - sum;
         let modulus = z.re.exp();
         let (sin, cos) = z.im.sin_cos();
         let exp_z = Complex4 {
             re: modulus * cos,
             im: modulus * sin,
         };
-        let g = e1.mul(exp_z);
-        let f_integral = g.add(ln_z);
-        let g_integral = f_integral.add(z.mul(ln_z)).add(z.scale(-1.0));
+        let g = e1 * exp_z;
+        let f_integral = g + ln_z;
+        let g_integral = f_integral + z * ln_z - z;
         lanes_of(g, f_integral, g_integral, exp_z.conj())
     }
 
