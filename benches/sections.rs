@@ -15,6 +15,7 @@ use springing::sections::geometry::SectionShape;
 use springing::sections::green::pulsating_source;
 use springing::sections::lewis::LewisForm;
 use springing::sections::radiation::Frequency;
+use springing::sections::wave_terms::WaveTerms;
 use std::hint::black_box;
 
 fn section(c: &mut Criterion) {
@@ -89,11 +90,13 @@ fn section(c: &mut Criterion) {
             )
         })
         .collect();
+    // In groups of four, as the panel integrals evaluate them.
     c.bench_function("wave_terms_64_points", |b| {
         b.iter(|| {
             points
-                .iter()
-                .map(|&z| springing::sections::wave_terms::WaveTerms::new(black_box(z)).g_integral)
+                .chunks_exact(4)
+                .flat_map(|z| WaveTerms::new4(black_box([z[0], z[1], z[2], z[3]])))
+                .map(|t| t.g_integral)
                 .sum::<Complex64>()
         })
     });

@@ -7,7 +7,8 @@
 //! e^{a + ib} = e^a (cos b + i sin b), with `wide`'s exp and sin_cos
 //! (Cephes/VCL polynomials after range reduction, ≈ 1 ulp; the tests
 //! below find ≤ 4e-16 relative against `num_complex` on the arguments
-//! met here). Lanes beyond a multiple of four use the scalar functions.
+//! met here). Not `wide`'s ln: it is off by up to 1.6e-13 relative (near
+//! ln 0.707, measured against `f64::ln`), so logarithms stay scalar. Lanes beyond a multiple of four use the scalar functions.
 //! [`weighted_sum`] is the real-weighted complex dot product of the
 //! Haskind integrals and the generalized forces, with independent partial
 //! sums.
@@ -37,6 +38,22 @@ pub fn cis_all(theta: &[f64]) -> Vec<Complex64> {
             .iter()
             .map(|t| Complex64::from_polar(1.0, *t)),
     );
+    out
+}
+
+/// atan2(y_i, x_i) for every pair (the shorter length; `wide`'s VCL
+/// atan2, with the quadrants of `f64::atan2`, ±π on the negative axis by
+/// the sign of a zero y; a zero angle may come with the other sign).
+pub fn atan2_all(y: &[f64], x: &[f64]) -> Vec<f64> {
+    let n = y.len().min(x.len());
+    let mut out = Vec::with_capacity(n);
+    let (yc, xc) = (y[..n].chunks_exact(4), x[..n].chunks_exact(4));
+    let (yr, xr) = (yc.remainder(), xc.remainder());
+    for (y, x) in yc.zip(xc) {
+        let a = f64x4::from([y[0], y[1], y[2], y[3]]).atan2(f64x4::from([x[0], x[1], x[2], x[3]]));
+        out.extend_from_slice(&a.to_array());
+    }
+    out.extend(yr.iter().zip(xr).map(|(y, x)| y.atan2(*x)));
     out
 }
 
@@ -187,6 +204,34 @@ fn lanes(re: f64x4, im: f64x4) -> [Complex64; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn atan2_agrees_with_the_scalar_function() {
+        // All quadrants, the axes and signed zeros.
+        let values = [-3.0, -1.0, -0.0, 0.0, 1e-300, 0.5, 2.0, 1e8];
+        let (mut y, mut x) = (Vec::new(), Vec::new());
+        for a in values {
+            for b in values {
+                y.push(a);
+                x.push(b);
+            }
+        }
+        for ((angle, y), x) in atan2_all(&y, &x).iter().zip(&y).zip(&x) {
+            let exact = y.atan2(*x);
+            assert!(
+                (angle - exact).abs() <= 4e-16 * exact.abs(),
+                "{y} {x}: {angle} vs {exact}"
+            );
+            // (The sign of a zero angle may differ; ±π may not.)
+            if exact != 0.0 {
+                assert_eq!(
+                    angle.is_sign_negative(),
+                    exact.is_sign_negative(),
+                    "{y} {x}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn weighted_sum_equals_the_sequential_sum() {

@@ -20,7 +20,8 @@
 //!    the reference cases of `springing validate`.
 //!
 //! Cross-cutting: [`error`], [`conventions`] (THEORY.md §1, printed in
-//! every output file), [`quadrature`], [`interpolation`], [`linalg`].
+//! every output file), [`quadrature`], [`interpolation`], [`linalg`],
+//! [`elementary`] (four-lane exp, sin_cos, atan2).
 
 pub mod assessment;
 pub mod beam;

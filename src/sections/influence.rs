@@ -43,6 +43,7 @@
 use super::green::regular_part;
 use super::panel::{LocalCoordinates, Panel};
 use super::wave_terms::WaveTerms;
+use crate::elementary::atan2_all;
 use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
 use num_complex::Complex64;
 
@@ -114,7 +115,11 @@ pub fn influence_row(
 }
 
 /// ∫ (ln r ± ln r₂) over every source panel and its mirror seen from `p`:
-/// + at finite frequency, − at ω = ∞ (value, ∂/∂y, ∂/∂z).
+/// + at finite frequency, − at ω = ∞ (value, ∂/∂y, ∂/∂z). Each panel has
+/// four parts (itself, its free-surface image, and the same for its
+/// centreplane mirror); the logarithms of the distances to all distinct
+/// ends come first, then the subtended angles of all parts at once
+/// ([`crate::elementary::atan2_all`]).
 pub fn logarithmic_row(
     finite: bool,
     p: [f64; 2],
@@ -122,30 +127,77 @@ pub fn logarithmic_row(
     own: Option<usize>,
 ) -> Vec<[f64; 3]> {
     let sign = if finite { 1.0 } else { -1.0 };
-    let mut ends = [VertexMemo::default(), VertexMemo::default()];
-    let log_r = |q: [f64; 2]| {
-        let dy = p[0] - q[0];
-        let (dz, dz_image) = (p[1] - q[1], p[1] + q[1]);
-        [
-            0.5 * (dy * dy + dz * dz).ln(),
-            0.5 * (dy * dy + dz_image * dz_image).ln(),
-        ]
-    };
-    sources
+    let (vertices, ends) = shared_vertices(sources);
+    // ln of the distances from p to q, its image, its mirror, and the
+    // mirror's image, for every distinct end q.
+    let logs: Vec<[f64; 4]> = vertices
         .iter()
+        .map(|q| {
+            let (dy, dy_mirror) = (p[0] - q[0], p[0] + q[0]);
+            let (dz, dz_image) = (p[1] - q[1], p[1] + q[1]);
+            let half_ln = |a: f64, b: f64| 0.5 * (a * a + b * b).ln();
+            let (direct, mirror) = (half_ln(dy, dz), half_ln(dy_mirror, dz));
+            // With p or q on the free surface the image is as far as q.
+            if dz.abs() == dz_image.abs() {
+                [direct, direct, mirror, mirror]
+            } else {
+                [
+                    direct,
+                    half_ln(dy, dz_image),
+                    mirror,
+                    half_ln(dy_mirror, dz_image),
+                ]
+            }
+        })
+        .collect();
+    // The four parts of every panel: geometry, end logarithms, on-panel.
+    let parts: Vec<(Panel, [f64; 2], bool)> = sources
+        .iter()
+        .zip(&ends)
         .enumerate()
-        .map(|(j, source)| {
-            let mut out = [0.0; 3];
-            let halves = [**source, source.mirrored_in_centreplane()];
-            for (h, (half, memo)) in halves.iter().zip(&mut ends).enumerate() {
-                let is_self = h == 0 && own == Some(j);
-                let [ln_a, ln_b] = memo.ends(half, log_r);
-                let direct = log_panel(p, half, [ln_a[0], ln_b[0]], is_self);
-                let image = half.mirrored_in_free_surface();
+        .flat_map(|(j, (source, &[a, b]))| {
+            let is_self = own == Some(j);
+            let mirror = source.mirrored_in_centreplane(); // runs from b' to a'
+            let image = source.mirrored_in_free_surface();
+            let mirror_image = mirror.mirrored_in_free_surface();
+            [
+                (**source, [logs[a][0], logs[b][0]], is_self),
                 // A lid panel is its own image.
-                let reflected = log_panel(p, &image, [ln_a[1], ln_b[1]], is_self && image == *half);
-                for c in 0..3 {
-                    out[c] += direct[c] + sign * reflected[c];
+                (
+                    image,
+                    [logs[a][1], logs[b][1]],
+                    is_self && image == **source,
+                ),
+                (mirror, [logs[b][2], logs[a][2]], false),
+                (mirror_image, [logs[b][3], logs[a][3]], false),
+            ]
+        })
+        .collect();
+    let coordinates: Vec<LocalCoordinates> = parts
+        .iter()
+        .map(|(panel, _, on_panel)| panel.local_coordinates(p, *on_panel))
+        .collect();
+    let (y, x): (Vec<f64>, Vec<f64>) = parts
+        .iter()
+        .zip(&coordinates)
+        .map(|((panel, _, _), c)| {
+            let l = panel.length();
+            (c.eta * l, -c.xi * (l - c.xi) + c.eta * c.eta)
+        })
+        .unzip();
+    let angles = atan2_all(&y, &x);
+    parts
+        .chunks_exact(4)
+        .zip(coordinates.chunks_exact(4).zip(angles.chunks_exact(4)))
+        .map(|(parts, (coordinates, angles))| {
+            let mut out = [0.0; 3];
+            for (k, ((panel, ln, _), (c, alpha))) in
+                parts.iter().zip(coordinates.iter().zip(angles)).enumerate()
+            {
+                let part = log_panel(panel.length(), c, *ln, *alpha);
+                let weight = if k % 2 == 0 { 1.0 } else { sign };
+                for (o, v) in out.iter_mut().zip(part) {
+                    *o += weight * v;
                 }
             }
             out
@@ -153,19 +205,12 @@ pub fn logarithmic_row(
         .collect()
 }
 
-/// ∫ ln|P − Q| ds over `panel` and its P-gradient, from the logarithms of
-/// the end distances `[ln r_A, ln r_B]`; `on_panel` when P is the panel's
-/// midpoint (limit from the side the normal points to).
-fn log_panel(p: [f64; 2], panel: &Panel, [ln_a, ln_b]: [f64; 2], on_panel: bool) -> [f64; 3] {
-    let l = panel.length();
-    let LocalCoordinates {
-        tangent: t,
-        normal: nu,
-        xi,
-        eta,
-    } = panel.local_coordinates(p, on_panel);
+/// ∫ ln|P − Q| ds over a panel of length `l` and its P-gradient, from the
+/// local coordinates of P, the logarithms of the end distances
+/// `[ln r_A, ln r_B]` and the subtended angle α.
+fn log_panel(l: f64, c: &LocalCoordinates, [ln_a, ln_b]: [f64; 2], alpha: f64) -> [f64; 3] {
+    let (t, nu, xi, eta) = (c.tangent, c.normal, c.xi, c.eta);
     let (u0, u1) = (-xi, l - xi);
-    let alpha = (eta * l).atan2(u0 * u1 + eta * eta);
     // u ln r → 0 where r → 0 (only u = 0 can have r = 0).
     let u_ln = |u: f64, ln_r: f64| if u == 0.0 { 0.0 } else { u * ln_r };
     let value = u_ln(u1, ln_b) - u_ln(u0, ln_a) - l + eta * alpha;
@@ -330,36 +375,6 @@ fn gauss_rule(k: f64, p: [f64; 2], panel: &Panel) -> &'static [(f64, f64)] {
         &GAUSS4
     } else {
         &GAUSS8
-    }
-}
-
-/// The last two vertices evaluated for one chain of panels: consecutive
-/// panels (and their mirror images, which run the other way) share an end.
-struct VertexMemo<T> {
-    last: [Option<([f64; 2], T)>; 2],
-}
-
-impl<T> Default for VertexMemo<T> {
-    fn default() -> Self {
-        Self { last: [None, None] }
-    }
-}
-
-impl<T: Copy> VertexMemo<T> {
-    /// The values at both ends of `panel`, evaluating `f` only at ends not
-    /// met on the previous panel.
-    fn ends(&mut self, panel: &Panel, f: impl Fn([f64; 2]) -> T) -> [T; 2] {
-        let known = |q: [f64; 2]| {
-            self.last
-                .iter()
-                .flatten()
-                .find(|(v, _)| *v == q)
-                .map(|(_, value)| *value)
-        };
-        let a = known(panel.a).unwrap_or_else(|| f(panel.a));
-        let b = known(panel.b).unwrap_or_else(|| f(panel.b));
-        self.last = [Some((panel.a, a)), Some((panel.b, b))];
-        [a, b]
     }
 }
 

@@ -12,7 +12,7 @@
 //!   Σ cₙ dⁿ⁺²/((n+1)(n+2)); e^{z̄} = e^{w̄₀} e^{d̄};
 //! - **near zero** (0 < |z| < 1.5): the power series
 //!   E1 = −γ − ln z − Σ (−z)ⁿ/(n n!), then g = e^z E1, F = g + ln z,
-//!   G = F + z ln z − z (≈ 20 terms to 1e-12);
+//!   G = F + z ln z − z (≈ 20 terms to 1e-12; ln |z| scalar);
 //! - elsewhere (z = 0, Im z < 0, beyond the extent): one at a time by
 //!   [`WaveTerms::direct`] (continued fraction or asymptotic series of
 //!   [`super::e1`]).
@@ -126,8 +126,10 @@ impl WaveTerms {
         // Principal branch, Im ln z = +π on the negative real axis (from
         // above, also for a signed zero).
         let on_cut = z.im.cmp_eq(f64x4::ZERO) & z.re.cmp_lt(f64x4::ZERO);
+        // ln |z| by the scalar logarithm (wide's is off by up to 1.6e-13).
+        let r2 = z.norm_sqr().to_array();
         let ln_z = Complex4 {
-            re: z.norm_sqr().ln() * 0.5,
+            re: f64x4::from([r2[0].ln(), r2[1].ln(), r2[2].ln(), r2[3].ln()]) * 0.5,
             im: on_cut.blend(f64x4::splat(std::f64::consts::PI), z.im.atan2(z.re)),
         };
         let minus_z = -z;
