@@ -114,8 +114,9 @@ pub fn influence_row(
     row
 }
 
-/// ∫ (ln r ± ln r₂) over every source panel and its mirror seen from `p`:
-/// + at finite frequency, − at ω = ∞ (value, ∂/∂y, ∂/∂z). Each panel has
+/// ∫ (ln r ± ln r₂) over every source panel and its mirror seen from `p`
+/// (value, ∂/∂y, ∂/∂z; the plus sign at finite frequency, the minus sign
+/// at ω = ∞). Each panel has
 /// four parts (itself, its free-surface image, and the same for its
 /// centreplane mirror); the logarithms of the distances to all distinct
 /// ends come first, then the subtended angles of all parts at once
