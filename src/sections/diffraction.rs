@@ -96,6 +96,47 @@ pub fn haskind_weights_into(mesh: &SectionMesh, k: f64, sin_beta: f64, out: &mut
     }
 }
 
+/// [`haskind_weights_into`] of a coarse mesh (into `coarse_out`) and of
+/// its refinement ([`SectionMesh::refined`]: every panel halved; into
+/// `fine_out`) together. Along each coarse panel the first fine midpoint,
+/// the coarse midpoint and the second fine midpoint are a quarter panel δ
+/// apart, so e^{c} at all three follows from e^{c} at the first and the
+/// step e^{c(δ)}: two exponentials per coarse panel instead of three.
+pub fn haskind_weights_nested(
+    coarse: &SectionMesh,
+    k: f64,
+    sin_beta: f64,
+    coarse_out: &mut Vec<f64>,
+    fine_out: &mut Vec<f64>,
+) {
+    let ks = k * sin_beta;
+    let weight = |e: Complex64, dy: f64, dz: f64| 2.0 * k * (e.re * -dy - e.im * sin_beta * dz);
+    coarse_out.clear();
+    fine_out.clear();
+    for chunk in coarse.body.chunks(4) {
+        let (mut first, mut first_i) = ([0.0; 4], [0.0; 4]);
+        let (mut step, mut step_i) = ([0.0; 4], [0.0; 4]);
+        for (l, p) in chunk.iter().enumerate() {
+            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
+            first[l] = k * (p.a[1] + 0.25 * dz);
+            first_i[l] = ks * (p.a[0] + 0.25 * dy);
+            step[l] = k * 0.25 * dz;
+            step_i[l] = ks * 0.25 * dy;
+        }
+        let (e_re, e_im) = exp4_parts(first, first_i);
+        let (x_re, x_im) = exp4_parts(step, step_i);
+        for (l, p) in chunk.iter().enumerate() {
+            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
+            let x = Complex64::new(x_re[l], x_im[l]);
+            let e1 = Complex64::new(e_re[l], e_im[l]);
+            let middle = e1 * x;
+            coarse_out.push(weight(middle, dy, dz));
+            fine_out.push(weight(e1, 0.5 * dy, 0.5 * dz));
+            fine_out.push(weight(middle * x, 0.5 * dy, 0.5 * dz));
+        }
+    }
+}
+
 /// Σ φ₃ w over the body panels.
 pub fn haskind_with_weights(weights: &[f64], potential: &[Complex64]) -> Complex64 {
     weighted_sum(weights, potential)
@@ -139,6 +180,26 @@ pub fn beam_sea_heave_excitation(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The nested evaluation on a mesh and its refinement against the
+    /// weights of each mesh on its own: 1e-12.
+    #[test]
+    fn nested_weights_equal_the_weights_of_each_mesh() {
+        let shape = SectionShape::new(vec![[0.0, -3.0], [4.0, -3.0], [5.0, -2.0], [5.5, 0.0]]);
+        let coarse = shape.mesh(15, 0);
+        let fine = coarse.refined();
+        for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
+            let (mut c, mut f) = (Vec::new(), Vec::new());
+            haskind_weights_nested(&coarse, k, sin_beta, &mut c, &mut f);
+            for (nested, mesh) in [(&c, &coarse), (&f, &fine)] {
+                let separate = haskind_weights(mesh, k, sin_beta);
+                assert_eq!(nested.len(), separate.len());
+                for (a, b) in nested.iter().zip(&separate) {
+                    assert!((a - b).abs() <= 1e-12 * 2.0 * k * 6.0, "{k}: {a} vs {b}");
+                }
+            }
+        }
+    }
 
     /// The weights against the direct formula
     /// 2 ∂/∂n[e^{kz} cos(k y sin β)] L at every midpoint: 1e-12.

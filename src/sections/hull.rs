@@ -4,7 +4,7 @@
 //! computed by the same sequential code).
 
 use super::coefficients::{MeshKey, RankineCache, SectionSolution, SectionSolver};
-use super::diffraction::{haskind_weights_into, haskind_with_weights};
+use super::diffraction::{haskind_weights_into, haskind_weights_nested, haskind_with_weights};
 use super::geometry::SectionShape;
 use super::radiation::Frequency;
 use crate::error::SectionError;
@@ -224,6 +224,18 @@ impl HullSections {
                 *out = Complex64::new(0.0, 0.0);
                 continue;
             };
+            // Both meshes of a solution at once (two exponentials per
+            // coarse panel instead of three).
+            let fine_key = MeshKey::fine(s.request);
+            if let (Some((_, coarse)), false) = (&s.coarse, scratch.keys.contains(&fine_key)) {
+                let i = scratch.keys.len();
+                while scratch.weights.len() < i + 2 {
+                    scratch.weights.push(Vec::new());
+                }
+                let (fine, rest) = scratch.weights[i..].split_at_mut(1);
+                haskind_weights_nested(coarse, k, sin_beta, &mut rest[0], &mut fine[0]);
+                scratch.keys.extend([fine_key, MeshKey::coarse(s.request)]);
+            }
             *out = s.combine_keyed(|key, r, mesh| {
                 let pos = match scratch.keys.iter().position(|m| *m == key) {
                     Some(i) => i,

@@ -271,32 +271,35 @@ impl<'a> StripModel<'a> {
     /// Sectional quantities at wave frequency ω₀ in `condition`.
     pub fn sectional_loads(&self, condition: &Condition, omega_wave: f64) -> SectionalLoads {
         let (e, floored) = self.encounter(condition, omega_wave);
-        let q = &self.quadrature;
         let (added_mass, damping) = self.table.sampled(&self.sampler, e.omega_encounter.abs());
-        let f = self.station_froude_krylov(e.wavenumber, e.heading);
-        // One incident phase per quadrature point for both wave forces.
-        let phase = e.phase(&q.x);
+        let (froude_krylov, diffraction) = self.wave_forces(&e);
         SectionalLoads {
-            froude_krylov: froude_krylov_sectional(
-                &self.sampler,
-                &f,
-                &phase,
-                self.density,
-                self.gravity,
-            ),
-            diffraction: sectional_diffraction_with_phase(
-                &self.sampler,
-                self.sections,
-                &e,
-                &phase,
-                self.density,
-                self.gravity,
-            ),
+            froude_krylov,
+            diffraction,
             added_mass,
             damping,
             encounter: e,
             encounter_floored: floored,
         }
+    }
+
+    /// The sectional Froude–Krylov and diffraction forces of the wave `e`
+    /// at the quadrature points, N/m per unit wave amplitude.
+    fn wave_forces(&self, e: &Encounter) -> (Vec<Complex64>, Vec<Complex64>) {
+        let f = self.station_froude_krylov(e.wavenumber, e.heading);
+        // One incident phase per quadrature point for both wave forces.
+        let phase = e.phase(&self.quadrature.x);
+        (
+            froude_krylov_sectional(&self.sampler, &f, &phase, self.density, self.gravity),
+            sectional_diffraction_with_phase(
+                &self.sampler,
+                self.sections,
+                e,
+                &phase,
+                self.density,
+                self.gravity,
+            ),
+        )
     }
 
     /// F(x_s) of every station for wavenumber `k` and heading `beta`,
@@ -309,19 +312,32 @@ impl<'a> StripModel<'a> {
 
     /// Generalized coefficients from the sectional quantities.
     pub fn generalized(&self, loads: &SectionalLoads) -> FrequencyCoefficients {
+        self.generalized_from_forces(
+            &loads.encounter,
+            loads.encounter_floored,
+            &loads.froude_krylov,
+            &loads.diffraction,
+        )
+    }
+
+    /// Generalized coefficients of the wave `e` from its sectional
+    /// Froude–Krylov and diffraction forces (A and B from the station data
+    /// directly, see [`StripModel::radiation`]).
+    fn generalized_from_forces(
+        &self,
+        e: &Encounter,
+        floored: bool,
+        froude_krylov: &[Complex64],
+        diffraction: &[Complex64],
+    ) -> FrequencyCoefficients {
         let q = &self.quadrature;
-        let e = &loads.encounter;
-        let radiation = self.radiation(e.omega_encounter, e.speed);
         FrequencyCoefficients {
             omega_wave: e.omega_wave,
             omega_encounter: e.omega_encounter,
-            encounter_floored: loads.encounter_floored,
-            radiation,
-            froude_krylov: q.generalized_force(&loads.froude_krylov, None),
-            diffraction: q.generalized_force(
-                &loads.diffraction,
-                Some(&speed_moment(&loads.diffraction, e)),
-            ),
+            encounter_floored: floored,
+            radiation: self.radiation(e.omega_encounter, e.speed),
+            froude_krylov: q.generalized_force(froude_krylov, None),
+            diffraction: q.generalized_force(diffraction, Some(&speed_moment(diffraction, e))),
         }
     }
 
@@ -339,9 +355,13 @@ impl<'a> StripModel<'a> {
         r
     }
 
-    /// Coefficients at wave frequency ω₀ in `condition`.
+    /// Coefficients at wave frequency ω₀ in `condition` (without the
+    /// sectional a and b at the quadrature points, which only the
+    /// force summation of the response stage needs).
     pub fn frequency(&self, condition: &Condition, omega_wave: f64) -> FrequencyCoefficients {
-        self.generalized(&self.sectional_loads(condition, omega_wave))
+        let (e, floored) = self.encounter(condition, omega_wave);
+        let (froude_krylov, diffraction) = self.wave_forces(&e);
+        self.generalized_from_forces(&e, floored, &froude_krylov, &diffraction)
     }
 
     /// All coefficients of `condition` at the wave frequencies `omega_wave`.
