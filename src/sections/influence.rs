@@ -98,8 +98,19 @@ pub fn influence_row(
     own: Option<usize>,
     logs: Option<&[[f64; 3]]>,
 ) -> Vec<Influence> {
+    influence_row_of(k, p, &SourceSet::new(sources), own, logs)
+}
+
+/// [`influence_row`] with the sources already prepared (once per mesh).
+pub fn influence_row_of(
+    k: Option<f64>,
+    p: [f64; 2],
+    sources: &SourceSet,
+    own: Option<usize>,
+    logs: Option<&[[f64; 3]]>,
+) -> Vec<Influence> {
     let mut row = match k {
-        Some(k) => wave_row(k, p, sources),
+        Some(k) => wave_row_of(k, p, sources),
         None => vec![Influence::ZERO; sources.len()],
     };
     let add = |row: &mut Vec<Influence>, logs: &[[f64; 3]]| {
@@ -109,9 +120,78 @@ pub fn influence_row(
     };
     match logs.filter(|_| k.is_some()) {
         Some(logs) => add(&mut row, logs),
-        None => add(&mut row, &logarithmic_row(k.is_some(), p, sources, own)),
+        None => add(&mut row, &logarithmic_row_of(k.is_some(), p, sources, own)),
     }
     row
+}
+
+/// The source panels of one mesh (body, then lid) as every influence row
+/// needs them, prepared once per mesh: each panel and its centreplane
+/// mirror with their lengths and unit tangents, and the distinct panel
+/// ends (a panel starting where the previous one ended shares that
+/// vertex) with each panel's [a, b] indices.
+#[derive(Debug, Clone)]
+pub struct SourceSet {
+    halves: Vec<[Half; 2]>,
+    vertices: Vec<[f64; 2]>,
+    ends: Vec<[usize; 2]>,
+}
+
+/// A panel with its length and unit tangent.
+#[derive(Debug, Clone, Copy)]
+struct Half {
+    panel: Panel,
+    length: f64,
+    tangent: [f64; 2],
+}
+
+impl Half {
+    fn new(panel: Panel) -> Half {
+        Half {
+            panel,
+            length: panel.length(),
+            tangent: panel.tangent(),
+        }
+    }
+}
+
+impl SourceSet {
+    /// The prepared `sources`.
+    pub fn new(sources: &[&Panel]) -> SourceSet {
+        let mut vertices: Vec<[f64; 2]> = Vec::with_capacity(sources.len() + 2);
+        let ends = sources
+            .iter()
+            .map(|panel| {
+                let a = match vertices.last() {
+                    Some(&last) if last == panel.a => vertices.len() - 1,
+                    _ => {
+                        vertices.push(panel.a);
+                        vertices.len() - 1
+                    }
+                };
+                vertices.push(panel.b);
+                [a, vertices.len() - 1]
+            })
+            .collect();
+        SourceSet {
+            halves: sources
+                .iter()
+                .map(|p| [Half::new(**p), Half::new(p.mirrored_in_centreplane())])
+                .collect(),
+            vertices,
+            ends,
+        }
+    }
+
+    /// Number of source panels.
+    pub fn len(&self) -> usize {
+        self.halves.len()
+    }
+
+    /// True without source panels.
+    pub fn is_empty(&self) -> bool {
+        self.halves.is_empty()
+    }
 }
 
 /// ∫ (ln r ± ln r₂) over every source panel and its mirror seen from `p`
@@ -127,8 +207,18 @@ pub fn logarithmic_row(
     sources: &[&Panel],
     own: Option<usize>,
 ) -> Vec<[f64; 3]> {
+    logarithmic_row_of(finite, p, &SourceSet::new(sources), own)
+}
+
+/// [`logarithmic_row`] with the sources already prepared.
+pub fn logarithmic_row_of(
+    finite: bool,
+    p: [f64; 2],
+    sources: &SourceSet,
+    own: Option<usize>,
+) -> Vec<[f64; 3]> {
     let sign = if finite { 1.0 } else { -1.0 };
-    let (vertices, ends) = shared_vertices(sources);
+    let (vertices, ends) = (&sources.vertices, &sources.ends);
     // ln of the distances from p to q, its image, its mirror, and the
     // mirror's image, for every distinct end q.
     let logs: Vec<[f64; 4]> = vertices
@@ -153,22 +243,20 @@ pub fn logarithmic_row(
         .collect();
     // The four parts of every panel: geometry, end logarithms, on-panel.
     let parts: Vec<(Panel, [f64; 2], bool)> = sources
+        .halves
         .iter()
-        .zip(&ends)
+        .zip(ends)
         .enumerate()
-        .flat_map(|(j, (source, &[a, b]))| {
+        .flat_map(|(j, (halves, &[a, b]))| {
             let is_self = own == Some(j);
-            let mirror = source.mirrored_in_centreplane(); // runs from b' to a'
+            let source = halves[0].panel;
+            let mirror = halves[1].panel; // runs from b' to a'
             let image = source.mirrored_in_free_surface();
             let mirror_image = mirror.mirrored_in_free_surface();
             [
-                (**source, [logs[a][0], logs[b][0]], is_self),
+                (source, [logs[a][0], logs[b][0]], is_self),
                 // A lid panel is its own image.
-                (
-                    image,
-                    [logs[a][1], logs[b][1]],
-                    is_self && image == **source,
-                ),
+                (image, [logs[a][1], logs[b][1]], is_self && image == source),
                 (mirror, [logs[b][2], logs[a][2]], false),
                 (mirror_image, [logs[b][3], logs[a][3]], false),
             ]
@@ -228,9 +316,16 @@ fn log_panel(l: f64, c: &LocalCoordinates, [ln_a, ln_b]: [f64; 2], alpha: f64) -
 /// distinct panel ends (consecutive panels share one) and of their mirror
 /// images are evaluated first, four at a time ([`WaveTerms::new4`]).
 pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
-    let (vertices, ends) = shared_vertices(sources);
+    wave_row_of(k, p, &SourceSet::new(sources))
+}
+
+/// [`wave_row`] with the sources already prepared.
+pub fn wave_row_of(k: f64, p: [f64; 2], sources: &SourceSet) -> Vec<Influence> {
+    let vertices = &sources.vertices;
     let direct = vertices.iter().map(|&q| wave_argument(k, p, q));
-    let mirrored = vertices.iter().map(|&q| wave_argument(k, p, [-q[0], q[1]]));
+    let mirrored = vertices
+        .iter()
+        .map(|&q| wave_argument(k, p, [-q[0], q[1]]));
     let arguments: Vec<Complex64> = direct.chain(mirrored).collect();
     let mut terms = Vec::with_capacity(arguments.len() + 3);
     for chunk in arguments.chunks(4) {
@@ -241,46 +336,25 @@ pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
     let (direct, mirrored) = terms.split_at(vertices.len());
     let two_ln_k = 2.0 * k.ln();
     sources
+        .halves
         .iter()
-        .zip(&ends)
-        .map(|(source, &[a, b])| {
+        .zip(&sources.ends)
+        .map(|([source, mirror], &[a, b])| {
             let mut out = Influence::ZERO;
             // The mirror image runs from the image of b to that of a.
-            let halves = [
-                (**source, direct[a], direct[b]),
-                (source.mirrored_in_centreplane(), mirrored[b], mirrored[a]),
-            ];
-            for (half, va, vb) in halves {
-                if k * half.length() < SHORT_PANEL {
-                    out.add(wave_panel_quadrature(k, p, &half));
+            for (half, va, vb) in [
+                (source, &direct[a], &direct[b]),
+                (mirror, &mirrored[b], &mirrored[a]),
+            ] {
+                if k * half.length < SHORT_PANEL {
+                    out.add(wave_panel_quadrature(k, p, &half.panel));
                 } else {
-                    out.add(wave_panel(k, two_ln_k, p, &half, va, vb));
+                    wave_panel(k, two_ln_k, p, half, va, vb, &mut out);
                 }
             }
             out
         })
         .collect()
-}
-
-/// The distinct ends of a chain of panels (a panel starting where the
-/// previous one ended shares that vertex) and each panel's [a, b] indices.
-fn shared_vertices(sources: &[&Panel]) -> (Vec<[f64; 2]>, Vec<[usize; 2]>) {
-    let mut vertices: Vec<[f64; 2]> = Vec::with_capacity(sources.len() + 2);
-    let ends = sources
-        .iter()
-        .map(|panel| {
-            let a = match vertices.last() {
-                Some(&last) if last == panel.a => vertices.len() - 1,
-                _ => {
-                    vertices.push(panel.a);
-                    vertices.len() - 1
-                }
-            };
-            vertices.push(panel.b);
-            [a, vertices.len() - 1]
-        })
-        .collect();
-    (vertices, ends)
 }
 
 /// w = K(z + z_Q + i|y − y_Q|) of vertex `q` seen from `p`.
@@ -300,40 +374,43 @@ fn wave_panel(
     k: f64,
     two_ln_k: f64,
     p: [f64; 2],
-    panel: &Panel,
-    va: WaveTerms,
-    vb: WaveTerms,
-) -> Influence {
-    let (l, t) = (panel.length(), panel.tangent());
+    half: &Half,
+    va: &WaveTerms,
+    vb: &WaveTerms,
+    out: &mut Influence,
+) {
+    let (panel, l, t) = (&half.panel, half.length, half.tangent);
     let (xa, xb) = (p[0] - panel.a[0], p[0] - panel.b[0]);
     if xa * xb < 0.0 {
         let u = xa / (xa - xb);
         let vc = wave_terms(k, p, panel.point(u));
-        let mut out = Influence::ZERO;
-        for (ell, v0, v1, x) in [(u * l, va, vc, xa), ((1.0 - u) * l, vc, vb, xb)] {
+        for (ell, v0, v1, x) in [(u * l, va, &vc, xa), ((1.0 - u) * l, &vc, vb, xb)] {
             if ell > 1e-12 * l {
-                out.add(wave_segment(k, two_ln_k, t, ell, v0, v1, x.signum()));
+                wave_segment(k, two_ln_k, t, ell, v0, v1, x.signum(), out);
             }
         }
-        return out;
+        return;
     }
     let s = if xa + xb < 0.0 { -1.0 } else { 1.0 };
-    wave_segment(k, two_ln_k, t, l, va, vb, s)
+    wave_segment(k, two_ln_k, t, l, va, vb, s, out);
 }
 
-/// ∫ R ds over a straight segment of length `ell` and unit tangent `t` on
-/// one side (`s`) of the field point, between end values `v0`, `v1`.
-/// Along it dw/ds = K (t_z − i s t_y), so ds/dw = (t_z + i s t_y)/K: the
-/// end differences need no division.
+/// Adds ∫ R ds over a straight segment of length `ell` and unit tangent
+/// `t` on one side (`s`) of the field point, between end values `v0`,
+/// `v1`, to `out`. Along it dw/ds = K (t_z − i s t_y), so
+/// ds/dw = (t_z + i s t_y)/K: the end differences need no division.
+#[allow(clippy::too_many_arguments)]
+#[inline]
 fn wave_segment(
     k: f64,
     two_ln_k: f64,
     t: [f64; 2],
     ell: f64,
-    v0: WaveTerms,
-    v1: WaveTerms,
+    v0: &WaveTerms,
+    v1: &WaveTerms,
     s: f64,
-) -> Influence {
+    out: &mut Influence,
+) {
     let scale = Complex64::new(t[1] / k, s * t[0] / k);
     let int_g = (v1.g_integral - v0.g_integral) * scale;
     let int_f = (v1.f_integral - v0.f_integral) * scale;
@@ -342,11 +419,9 @@ fn wave_segment(
     let two_pi = 2.0 * std::f64::consts::PI;
     // 2πi ∫ e^{w̄} and its K multiple.
     let wave = Complex64::new(-two_pi * int_e.im, two_pi * int_e.re);
-    Influence {
-        value: Complex64::new(two_ln_k * ell - 2.0 * int_g.re, 0.0) + wave,
-        d_dy: s * (Complex64::new(2.0 * k * int_f.im, 0.0) + two_pi * k * int_e),
-        d_dz: Complex64::new(-2.0 * k * int_f.re, 0.0) + k * wave,
-    }
+    out.value += Complex64::new(two_ln_k * ell - 2.0 * int_g.re, 0.0) + wave;
+    out.d_dy += s * (Complex64::new(2.0 * k * int_f.im, 0.0) + two_pi * k * int_e);
+    out.d_dz += Complex64::new(-2.0 * k * int_f.re, 0.0) + k * wave;
 }
 
 /// ∫ R over one panel by Gauss quadrature (short panels).

@@ -38,7 +38,7 @@
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::geometry::SectionMesh;
-use super::influence::{influence_row, logarithmic_row};
+use super::influence::{influence_row, influence_row_of, logarithmic_row_of, SourceSet};
 use super::panel::Panel;
 use crate::error::SectionError;
 use crate::linalg::ComplexLu;
@@ -171,6 +171,7 @@ impl SymmetricSolution {
         let mut potential = vec![Complex64::new(0.0, 0.0); nb * n];
         let mut rhs = vec![Complex64::new(0.0, 0.0); n];
         let cached = rankine.filter(|r| r.entries.len() == n * n);
+        let source_set = SourceSet::new(&sources);
         for (i, collocation) in sources.iter().enumerate() {
             let p = collocation.midpoint();
             let normal = collocation.normal();
@@ -179,7 +180,7 @@ impl SymmetricSolution {
                 rhs[i] = normal_velocity(collocation);
             }
             let logs = cached.map(|r| &r.entries[i * n..(i + 1) * n]);
-            let row = influence_row(k, p, &sources, Some(i), logs);
+            let row = influence_row_of(k, p, &source_set, Some(i), logs);
             for (j, inf) in row.iter().enumerate() {
                 if on_body {
                     matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
@@ -267,9 +268,10 @@ impl RankineInfluence {
     /// The logarithmic influences of `mesh` (body and lid panels).
     pub fn new(mesh: &SectionMesh) -> RankineInfluence {
         let sources: Vec<&Panel> = mesh.body.iter().chain(mesh.lid.iter()).collect();
+        let source_set = SourceSet::new(&sources);
         let mut entries = Vec::with_capacity(sources.len() * sources.len());
         for (i, c) in sources.iter().enumerate() {
-            entries.extend(logarithmic_row(true, c.midpoint(), &sources, Some(i)));
+            entries.extend(logarithmic_row_of(true, c.midpoint(), &source_set, Some(i)));
         }
         RankineInfluence { entries }
     }
