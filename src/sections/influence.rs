@@ -323,9 +323,7 @@ pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
 pub fn wave_row_of(k: f64, p: [f64; 2], sources: &SourceSet) -> Vec<Influence> {
     let vertices = &sources.vertices;
     let direct = vertices.iter().map(|&q| wave_argument(k, p, q));
-    let mirrored = vertices
-        .iter()
-        .map(|&q| wave_argument(k, p, [-q[0], q[1]]));
+    let mirrored = vertices.iter().map(|&q| wave_argument(k, p, [-q[0], q[1]]));
     let arguments: Vec<Complex64> = direct.chain(mirrored).collect();
     let mut terms = Vec::with_capacity(arguments.len() + 3);
     for chunk in arguments.chunks(4) {

@@ -256,6 +256,16 @@ mod tests {
     use super::*;
     use crate::sections::e1::exp_e1;
 
+    /// The four terms of two evaluations side by side.
+    fn pairs(a: &WaveTerms, b: &WaveTerms) -> [(Complex64, Complex64); 4] {
+        [
+            (a.exp_e1, b.exp_e1),
+            (a.f_integral, b.f_integral),
+            (a.g_integral, b.g_integral),
+            (a.wave, b.wave),
+        ]
+    }
+
     /// Groups of four mixing every region (grid, near zero, the lower
     /// half-plane, beyond the extent, zero itself) against the direct
     /// evaluation of each point: 2e-12.
@@ -277,12 +287,7 @@ mod tests {
             let z = [chunk[0], chunk[1], chunk[2], chunk[3]];
             for (fast, z) in WaveTerms::new4(z).iter().zip(z) {
                 let full = WaveTerms::direct(z, 1e-17);
-                for (u, v) in [
-                    (fast.exp_e1, full.exp_e1),
-                    (fast.f_integral, full.f_integral),
-                    (fast.g_integral, full.g_integral),
-                    (fast.wave, full.wave),
-                ] {
+                for (u, v) in pairs(fast, &full) {
                     assert!(
                         (u - v).norm() <= 2e-12 * v.norm().max(1e-300),
                         "{z}: {u} vs {v}"
@@ -301,12 +306,7 @@ mod tests {
             for b in 0..=120 {
                 let z = Complex64::new(-0.4 * a as f64 - 0.031, 0.4 * b as f64 + 0.017);
                 let (fast, full) = (WaveTerms::new(z), WaveTerms::direct(z, 1e-17));
-                for (u, v) in [
-                    (fast.exp_e1, full.exp_e1),
-                    (fast.f_integral, full.f_integral),
-                    (fast.g_integral, full.g_integral),
-                    (fast.wave, full.wave),
-                ] {
+                for (u, v) in pairs(&fast, &full) {
                     worst = worst.max((u - v).norm() / v.norm());
                 }
             }
