@@ -90,12 +90,14 @@ fn section(c: &mut Criterion) {
             )
         })
         .collect();
-    // In groups of four, as the panel integrals evaluate them.
+    // In groups of eight, as the panel integrals evaluate them.
     c.bench_function("wave_terms_64_points", |b| {
         b.iter(|| {
             points
-                .chunks_exact(4)
-                .flat_map(|z| WaveTerms::new4(black_box([z[0], z[1], z[2], z[3]])))
+                .chunks_exact(8)
+                .flat_map(|z| {
+                    WaveTerms::new8(black_box([z[0], z[1], z[2], z[3], z[4], z[5], z[6], z[7]]))
+                })
                 .map(|t| t.g_integral)
                 .sum::<Complex64>()
         })

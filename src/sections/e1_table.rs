@@ -167,48 +167,68 @@ pub(super) struct Expansion {
 
 impl Expansion {
     pub(super) fn about_nearest_nodes(z: [Complex64; 4]) -> Expansion {
+        let [e] = Self::about_nearest_nodes_of([z]);
+        e
+    }
+
+    /// [`Expansion::about_nearest_nodes`] of `G` groups of four at once:
+    /// the groups' recurrences are independent dependency chains that the
+    /// processor overlaps.
+    pub(super) fn about_nearest_nodes_of<const G: usize>(z: [[Complex64; 4]; G]) -> [Expansion; G] {
         let table = table();
-        let (w00, n0) = table.nearest(z[0]);
-        let (w01, n1) = table.nearest(z[1]);
-        let (w02, n2) = table.nearest(z[2]);
-        let (w03, n3) = table.nearest(z[3]);
-        let w0 = Complex4::from_lanes([w00, w01, w02, w03]);
-        let nodes = [n0, n1, n2, n3];
-        let z = Complex4::from_lanes(z);
-        let d = z - w0;
+        let start = z.map(|z| {
+            let (w00, n0) = table.nearest(z[0]);
+            let (w01, n1) = table.nearest(z[1]);
+            let (w02, n2) = table.nearest(z[2]);
+            let (w03, n3) = table.nearest(z[3]);
+            let w0 = Complex4::from_lanes([w00, w01, w02, w03]);
+            (w0, [n0, n1, n2, n3], Complex4::from_lanes(z) - w0)
+        });
         // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀ = −w̄₀/|w₀|², and the terms
         // eₙ = cₙ dⁿ: the coefficient, mⁿ and dⁿ recurrences are
         // independent of each other (short dependency chains), with
         // constant reciprocals for 1/n.
-        let inverse = f64x4::ONE / w0.norm_sqr();
-        let m = Complex4 {
-            re: -w0.re * inverse,
-            im: w0.im * inverse,
-        };
+        let m = start.map(|(w0, _, _)| {
+            let inverse = f64x4::ONE / w0.norm_sqr();
+            Complex4 {
+                re: -w0.re * inverse,
+                im: w0.im * inverse,
+            }
+        });
         let one = Complex4::splat(Complex64::new(1.0, 0.0));
-        let mut c = gather(&nodes, |n| n.g);
-        let (mut m_n, mut d_n) = (one, one);
-        let (mut g, mut over_1, mut over_2) = (c, c, c * 0.5);
+        let mut c = start.map(|(_, nodes, _)| gather(&nodes, |n| n.g));
+        let (mut m_n, mut d_n) = ([one; G], [one; G]);
+        let (mut g, mut over_1) = (c, c);
+        let mut over_2 = c.map(|c| c * 0.5);
         let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
         for n in 1..RECIPROCALS.len() - 2 {
-            m_n = m_n * m;
-            d_n = d_n * d;
-            c = (c + m_n) * RECIPROCALS[n];
-            let term = c * d_n;
-            g = g + term;
-            over_1 = over_1 + term * RECIPROCALS[n + 1];
-            over_2 = over_2 + term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
-            if term.norm_sqr().cmp_le(tolerance * g.norm_sqr()).all() {
+            let mut converged = true;
+            for q in 0..G {
+                m_n[q] = m_n[q] * m[q];
+                d_n[q] = d_n[q] * start[q].2;
+                c[q] = (c[q] + m_n[q]) * RECIPROCALS[n];
+                let term = c[q] * d_n[q];
+                g[q] = g[q] + term;
+                over_1[q] = over_1[q] + term * RECIPROCALS[n + 1];
+                over_2[q] = over_2[q] + term * (RECIPROCALS[n + 1] * RECIPROCALS[n + 2]);
+                converged &= term.norm_sqr().cmp_le(tolerance * g[q].norm_sqr()).all();
+            }
+            if converged {
                 break;
             }
         }
-        Expansion {
-            nodes,
-            d,
-            g,
-            over_1,
-            over_2,
-        }
+        let mut q = 0;
+        start.map(|(_, nodes, d)| {
+            let e = Expansion {
+                nodes,
+                d,
+                g: g[q],
+                over_1: over_1[q],
+                over_2: over_2[q],
+            };
+            q += 1;
+            e
+        })
     }
 }
 

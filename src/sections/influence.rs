@@ -326,10 +326,19 @@ pub fn wave_row_of(k: f64, p: [f64; 2], sources: &SourceSet) -> Vec<Influence> {
     let mirrored = vertices.iter().map(|&q| wave_argument(k, p, [-q[0], q[1]]));
     let arguments: Vec<Complex64> = direct.chain(mirrored).collect();
     let mut terms = Vec::with_capacity(arguments.len() + 3);
-    for chunk in arguments.chunks(4) {
-        let mut z = [Complex64::new(0.0, 0.0); 4];
-        z[..chunk.len()].copy_from_slice(chunk);
-        terms.extend_from_slice(&WaveTerms::new4(z)[..chunk.len()]);
+    for chunk in arguments.chunks(8) {
+        if chunk.len() == 8 {
+            let z = [
+                chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7],
+            ];
+            terms.extend_from_slice(&WaveTerms::new8(z));
+            continue;
+        }
+        for part in chunk.chunks(4) {
+            let mut z = [Complex64::new(0.0, 0.0); 4];
+            z[..part.len()].copy_from_slice(part);
+            terms.extend_from_slice(&WaveTerms::new4(z)[..part.len()]);
+        }
     }
     let (direct, mirrored) = terms.split_at(vertices.len());
     let two_ln_k = 2.0 * k.ln();
