@@ -166,15 +166,25 @@ pub(super) struct Expansion {
 }
 
 impl Expansion {
+    #[inline(always)]
     pub(super) fn about_nearest_nodes(z: [Complex64; 4]) -> Expansion {
         let [e] = Self::about_nearest_nodes_of([z]);
         e
     }
 
+    /// [`Expansion::about_nearest_nodes`] of two groups of four at once.
+    /// (Kept out of line: inlined into its caller the two interleaved
+    /// series run out of registers, measured 1.6× slower.)
+    #[inline(never)]
+    pub(super) fn about_nearest_nodes_pair(z: [[Complex64; 4]; 2]) -> [Expansion; 2] {
+        Self::about_nearest_nodes_of(z)
+    }
+
     /// [`Expansion::about_nearest_nodes`] of `G` groups of four at once:
     /// the groups' recurrences are independent dependency chains that the
     /// processor overlaps.
-    pub(super) fn about_nearest_nodes_of<const G: usize>(z: [[Complex64; 4]; G]) -> [Expansion; G] {
+    #[inline(always)]
+    fn about_nearest_nodes_of<const G: usize>(z: [[Complex64; 4]; G]) -> [Expansion; G] {
         let table = table();
         let start = z.map(|z| {
             let (w00, n0) = table.nearest(z[0]);

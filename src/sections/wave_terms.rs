@@ -97,8 +97,7 @@ impl WaveTerms {
 
     /// [`WaveTerms::new4`] of four points on the grid (Im z ≥ 0).
     fn on_grid4(z: [Complex64; 4]) -> [WaveTerms; 4] {
-        let [e] = Expansion::about_nearest_nodes_of([z]);
-        Self::from_expansion(e)
+        Self::from_expansion(Expansion::about_nearest_nodes(z))
     }
 
     /// [`WaveTerms::new4`] of eight points: two groups of four together
@@ -108,7 +107,7 @@ impl WaveTerms {
         let low = [z[0], z[1], z[2], z[3]];
         let high = [z[4], z[5], z[6], z[7]];
         let (a, b) = if z.iter().all(|z| Region::of(*z) == Region::Grid) {
-            let [a, b] = Expansion::about_nearest_nodes_of([low, high]);
+            let [a, b] = Expansion::about_nearest_nodes_pair([low, high]);
             (Self::from_expansion(a), Self::from_expansion(b))
         } else {
             (Self::new4(low), Self::new4(high))
