@@ -24,6 +24,22 @@ pub fn exp4_parts(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     ((modulus * cos).to_array(), (modulus * sin).to_array())
 }
 
+/// The mean of e^c over a segment on which c is linear,
+/// (e^{c₁} − e^{c₀})/d with d = c₁ − c₀, from e₀ = e^{c₀} and e₁ = e^{c₁};
+/// by the series e₀ (e^d − 1)/d = e₀ Σ dⁿ/(n+1)! when |d| < 0.01 (to d⁶:
+/// 2e-19 truncation; the difference form then loses at most 1e-14).
+pub fn exp_mean(d: Complex64, e0: Complex64, e1: Complex64) -> Complex64 {
+    if d.norm_sqr() < 1e-4 {
+        let series = 1.0
+            + d * (0.5
+                + d * (1.0 / 6.0
+                    + d * (1.0 / 24.0 + d * (1.0 / 120.0 + d * (1.0 / 720.0 + d / 5040.0)))));
+        e0 * series
+    } else {
+        (e1 - e0) * d.conj() * (1.0 / d.norm_sqr())
+    }
+}
+
 /// e^{iθ_i} for every θ_i of `theta`.
 pub fn cis_all(theta: &[f64]) -> Vec<Complex64> {
     let mut out = Vec::with_capacity(theta.len());

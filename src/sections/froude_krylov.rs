@@ -15,7 +15,7 @@
 //! the mean draft A/B as k → 0.
 
 use super::geometry::SectionShape;
-use crate::elementary::exp4_parts;
+use crate::elementary::{exp4_parts, exp_mean};
 use num_complex::Complex64;
 
 /// F(x) for wavenumber `k` and sin β (real: the section is symmetric).
@@ -41,26 +41,13 @@ pub fn froude_krylov_integral(shape: &SectionShape, k: f64, sin_beta: f64) -> f6
             if let Some((y0, c0, e0)) = previous {
                 let dy = p[0] - y0;
                 if dy != 0.0 {
-                    sum += 2.0 * (dy * segment_mean(c - c0, e0, e)).re;
+                    sum += 2.0 * (dy * exp_mean(c - c0, e0, e)).re;
                 }
             }
             previous = Some((p[0], c, e));
         }
     }
     sum
-}
-
-/// (e^{c₁} − e^{c₀})/d for d = c₁ − c₀ from e₀ = e^{c₀} and e₁ = e^{c₁}.
-fn segment_mean(d: Complex64, e0: Complex64, e1: Complex64) -> Complex64 {
-    if d.norm_sqr() < 1e-4 {
-        let series = 1.0
-            + d * (0.5
-                + d * (1.0 / 6.0
-                    + d * (1.0 / 24.0 + d * (1.0 / 120.0 + d * (1.0 / 720.0 + d / 5040.0)))));
-        e0 * series
-    } else {
-        (e1 - e0) * d.conj() * (1.0 / d.norm_sqr())
-    }
 }
 
 /// Smith-effect mean depth d̄(k), m.

@@ -40,9 +40,9 @@
 use super::geometry::SectionMesh;
 use super::influence::{influence_row, influence_row_of, logarithmic_row_of, SourceSet};
 use super::panel::Panel;
+use crate::elementary::{exp4_parts, exp_mean};
 use crate::error::SectionError;
 use crate::linalg::ComplexLu;
-use crate::quadrature::GAUSS8;
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -211,19 +211,26 @@ impl SymmetricSolution {
         })
     }
 
-    /// C of the far field φ → 2πi e^{Kz} e^{−iK|y|} C (finite frequency).
+    /// C of the far field φ → 2πi e^{Kz} e^{−iK|y|} C (finite frequency):
+    /// C = Σ_j σ_j ∫_{j ∪ j'} e^{K(z + iy)} ds, each panel integral exact,
+    /// L (e^{w_b} − e^{w_a})/(w_b − w_a) ([`crate::elementary::exp_mean`]),
+    /// the four end exponentials of a panel and its mirror at once.
     pub fn far_field(&self, mesh: &SectionMesh) -> Complex64 {
         let Some(k) = self.wavenumber else {
             return Complex64::new(0.0, 0.0);
         };
         let mut far = Complex64::new(0.0, 0.0);
         for (s, panel) in self.sources.iter().zip(mesh.body.iter().chain(&mesh.lid)) {
-            for half in [*panel, panel.mirrored_in_centreplane()] {
-                for (t, wt) in GAUSS8 {
-                    let q = half.point(t);
-                    far += s * wt * half.length() * Complex64::new(k * q[1], k * q[0]).exp();
-                }
-            }
+            let mirror = panel.mirrored_in_centreplane();
+            let ends = [panel.a, panel.b, mirror.a, mirror.b];
+            let (re, im) = exp4_parts(ends.map(|q| k * q[1]), ends.map(|q| k * q[0]));
+            let e = |l: usize| Complex64::new(re[l], im[l]);
+            let w = |q: [f64; 2]| Complex64::new(k * q[1], k * q[0]);
+            let integral = |a: usize, b: usize| {
+                let length = (ends[b][0] - ends[a][0]).hypot(ends[b][1] - ends[a][1]);
+                length * exp_mean(w(ends[b]) - w(ends[a]), e(a), e(b))
+            };
+            far += s * (integral(0, 1) + integral(2, 3));
         }
         far
     }
