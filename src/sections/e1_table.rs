@@ -186,36 +186,43 @@ impl Expansion {
     #[inline(always)]
     fn about_nearest_nodes_of<const G: usize>(z: [[Complex64; 4]; G]) -> [Expansion; G] {
         let table = table();
-        let start = z.map(|z| {
-            let (w00, n0) = table.nearest(z[0]);
-            let (w01, n1) = table.nearest(z[1]);
-            let (w02, n2) = table.nearest(z[2]);
-            let (w03, n3) = table.nearest(z[3]);
-            let w0 = Complex4::from_lanes([w00, w01, w02, w03]);
-            (w0, [n0, n1, n2, n3], Complex4::from_lanes(z) - w0)
-        });
+        let zero = Complex4::splat(Complex64::new(0.0, 0.0));
+        let mut nodes = [[&table.values[0]; 4]; G];
+        let (mut w0, mut d) = ([zero; G], [zero; G]);
+        for q in 0..G {
+            let mut w = [Complex64::new(0.0, 0.0); 4];
+            for l in 0..4 {
+                (w[l], nodes[q][l]) = table.nearest(z[q][l]);
+            }
+            w0[q] = Complex4::from_lanes(w);
+            d[q] = Complex4::from_lanes(z[q]) - w0[q];
+        }
         // cₙ = (cₙ₋₁ + mⁿ)/n with m = −1/w₀ = −w̄₀/|w₀|², and the terms
         // eₙ = cₙ dⁿ: the coefficient, mⁿ and dⁿ recurrences are
         // independent of each other (short dependency chains), with
         // constant reciprocals for 1/n.
-        let m = start.map(|(w0, _, _)| {
-            let inverse = f64x4::ONE / w0.norm_sqr();
-            Complex4 {
-                re: -w0.re * inverse,
-                im: w0.im * inverse,
-            }
-        });
+        let mut m = [zero; G];
+        let mut c = [zero; G];
+        for q in 0..G {
+            let inverse = f64x4::ONE / w0[q].norm_sqr();
+            m[q] = Complex4 {
+                re: -w0[q].re * inverse,
+                im: w0[q].im * inverse,
+            };
+            c[q] = gather(&nodes[q], |n| n.g);
+        }
         let one = Complex4::splat(Complex64::new(1.0, 0.0));
-        let mut c = start.map(|(_, nodes, _)| gather(&nodes, |n| n.g));
         let (mut m_n, mut d_n) = ([one; G], [one; G]);
-        let (mut g, mut over_1) = (c, c);
-        let mut over_2 = c.map(|c| c * 0.5);
+        let (mut g, mut over_1, mut over_2) = (c, c, [zero; G]);
+        for q in 0..G {
+            over_2[q] = c[q] * 0.5;
+        }
         let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
         for n in 1..RECIPROCALS.len() - 2 {
             let mut converged = true;
             for q in 0..G {
                 m_n[q] = m_n[q] * m[q];
-                d_n[q] = d_n[q] * start[q].2;
+                d_n[q] = d_n[q] * d[q];
                 c[q] = (c[q] + m_n[q]) * RECIPROCALS[n];
                 let term = c[q] * d_n[q];
                 g[q] = g[q] + term;
@@ -227,17 +234,12 @@ impl Expansion {
                 break;
             }
         }
-        let mut q = 0;
-        start.map(|(_, nodes, d)| {
-            let e = Expansion {
-                nodes,
-                d,
-                g: g[q],
-                over_1: over_1[q],
-                over_2: over_2[q],
-            };
-            q += 1;
-            e
+        std::array::from_fn(|q| Expansion {
+            nodes: nodes[q],
+            d: d[q],
+            g: g[q],
+            over_1: over_1[q],
+            over_2: over_2[q],
         })
     }
 }

@@ -56,13 +56,22 @@ impl WaveTerms {
     /// [`WaveTerms::new`] of four points at once: the lanes of each
     /// region together (a stand-in point fills the other lanes).
     pub fn new4(z: [Complex64; 4]) -> [WaveTerms; 4] {
-        let region = z.map(Region::of);
+        let region = [
+            Region::of(z[0]),
+            Region::of(z[1]),
+            Region::of(z[2]),
+            Region::of(z[3]),
+        ];
         if region == [Region::Grid; 4] {
             return Self::on_grid4(z);
         }
         let mut out = [WaveTerms::ZERO; 4];
         let fill = |kind: Region, stand_in: Complex64| {
-            [0, 1, 2, 3].map(|l| if region[l] == kind { z[l] } else { stand_in })
+            let mut lanes = [stand_in; 4];
+            for l in (0..4).filter(|&l| region[l] == kind) {
+                lanes[l] = z[l];
+            }
+            lanes
         };
         if region.contains(&Region::Grid) {
             let grid = Self::on_grid4(fill(Region::Grid, Complex64::new(-TABLE_MIN, TABLE_MIN)));
