@@ -8,7 +8,8 @@
 //! (Cephes/VCL polynomials after range reduction, ≈ 1 ulp; the tests
 //! below find ≤ 4e-16 relative against `num_complex` on the arguments
 //! met here). Not `wide`'s ln: it is off by up to 1.6e-13 relative (near
-//! ln 0.707, measured against `f64::ln`), so logarithms stay scalar. Lanes beyond a multiple of four use the scalar functions.
+//! ln 0.707, measured against `f64::ln`), so logarithms stay scalar.
+//! Lanes beyond a multiple of four use the scalar functions.
 //! [`weighted_sum`] is the real-weighted complex dot product of the
 //! Haskind integrals and the generalized forces, with independent partial
 //! sums.
@@ -19,9 +20,12 @@ use wide::f64x4;
 /// The real and imaginary parts of e^{a_i + i b_i} for four lanes.
 #[inline]
 pub fn exp4_parts(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-    let modulus = f64x4::from(a).exp();
-    let (sin, cos) = f64x4::from(b).sin_cos();
-    ((modulus * cos).to_array(), (modulus * sin).to_array())
+    let e = Complex4 {
+        re: f64x4::from(a),
+        im: f64x4::from(b),
+    }
+    .exp();
+    (e.re.to_array(), e.im.to_array())
 }
 
 /// The mean of e^c over a segment on which c is linear,
@@ -139,6 +143,17 @@ impl Complex4 {
     #[inline]
     pub fn norm_sqr(self) -> f64x4 {
         self.re * self.re + self.im * self.im
+    }
+
+    /// e^z of every lane: e^{Re z} (cos Im z + i sin Im z).
+    #[inline]
+    pub fn exp(self) -> Complex4 {
+        let modulus = self.re.exp();
+        let (sin, cos) = self.im.sin_cos();
+        Complex4 {
+            re: modulus * cos,
+            im: modulus * sin,
+        }
     }
 
     /// The complex conjugates.

@@ -54,12 +54,15 @@ pub fn pchip_slopes_into(x: &[f64], y: &[f64], slope: &mut [f64]) {
     }
     let h = |i: usize| x[i + 1] - x[i];
     let d = |i: usize| (y[i + 1] - y[i]) / h(i);
+    // Each secant once, carried from one interior knot to the next.
+    let mut d0 = d(0);
     for (i, slope) in slope.iter_mut().enumerate().take(n - 1).skip(1) {
-        let (d0, d1) = (d(i - 1), d(i));
+        let d1 = d(i);
         if d0 * d1 > 0.0 {
             let (w1, w2) = (2.0 * h(i) + h(i - 1), h(i) + 2.0 * h(i - 1));
             *slope = (w1 + w2) / (w1 / d0 + w2 / d1);
         }
+        d0 = d1;
     }
     // One-sided three-point ends (two points: the chord).
     let (first, last) = if n > 2 { (1, n - 3) } else { (0, 0) };

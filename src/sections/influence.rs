@@ -241,38 +241,42 @@ pub fn logarithmic_row_of(
             }
         })
         .collect();
-    // The four parts of every panel: geometry, end logarithms, on-panel.
-    let parts: Vec<(Panel, [f64; 2], bool)> = sources
+    // The four parts of every panel: geometry, length (the same for a
+    // panel and its images), end logarithms, on-panel.
+    let parts: Vec<(Panel, f64, [f64; 2], bool)> = sources
         .halves
         .iter()
         .zip(ends)
         .enumerate()
         .flat_map(|(j, (halves, &[a, b]))| {
             let is_self = own == Some(j);
-            let source = halves[0].panel;
-            let mirror = halves[1].panel; // runs from b' to a'
+            let [source, mirror] = halves; // the mirror runs from b' to a'
+            let (l, l_mirror) = (source.length, mirror.length);
+            let (source, mirror) = (source.panel, mirror.panel);
             let image = source.mirrored_in_free_surface();
             let mirror_image = mirror.mirrored_in_free_surface();
             [
-                (source, [logs[a][0], logs[b][0]], is_self),
+                (source, l, [logs[a][0], logs[b][0]], is_self),
                 // A lid panel is its own image.
-                (image, [logs[a][1], logs[b][1]], is_self && image == source),
-                (mirror, [logs[b][2], logs[a][2]], false),
-                (mirror_image, [logs[b][3], logs[a][3]], false),
+                (
+                    image,
+                    l,
+                    [logs[a][1], logs[b][1]],
+                    is_self && image == source,
+                ),
+                (mirror, l_mirror, [logs[b][2], logs[a][2]], false),
+                (mirror_image, l_mirror, [logs[b][3], logs[a][3]], false),
             ]
         })
         .collect();
     let coordinates: Vec<LocalCoordinates> = parts
         .iter()
-        .map(|(panel, _, on_panel)| panel.local_coordinates(p, *on_panel))
+        .map(|(panel, _, _, on_panel)| panel.local_coordinates(p, *on_panel))
         .collect();
     let (y, x): (Vec<f64>, Vec<f64>) = parts
         .iter()
         .zip(&coordinates)
-        .map(|((panel, _, _), c)| {
-            let l = panel.length();
-            (c.eta * l, -c.xi * (l - c.xi) + c.eta * c.eta)
-        })
+        .map(|(&(_, l, _, _), c)| (c.eta * l, -c.xi * (l - c.xi) + c.eta * c.eta))
         .unzip();
     let angles = atan2_all(&y, &x);
     parts
@@ -280,10 +284,10 @@ pub fn logarithmic_row_of(
         .zip(coordinates.chunks_exact(4).zip(angles.chunks_exact(4)))
         .map(|(parts, (coordinates, angles))| {
             let mut out = [0.0; 3];
-            for (k, ((panel, ln, _), (c, alpha))) in
+            for (k, ((_, l, ln, _), (c, alpha))) in
                 parts.iter().zip(coordinates.iter().zip(angles)).enumerate()
             {
-                let part = log_panel(panel.length(), c, *ln, *alpha);
+                let part = log_panel(*l, c, *ln, *alpha);
                 let weight = if k % 2 == 0 { 1.0 } else { sign };
                 for (o, v) in out.iter_mut().zip(part) {
                     *o += weight * v;

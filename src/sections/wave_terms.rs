@@ -152,7 +152,7 @@ impl WaveTerms {
 
     /// [`WaveTerms::new4`] of four points with 0 < |z| < 1.5, Im z ≥ 0:
     /// the power series of E1 on four lanes, run until every lane has
-    /// converged, with ln z and e^z from `wide`.
+    /// converged; arg z and e^z from `wide`, ln |z| scalar.
     fn near4(z: [Complex64; 4]) -> [WaveTerms; 4] {
         let z = Complex4::from_lanes(z);
         // Principal branch, Im ln z = +π on the negative real axis (from
@@ -178,12 +178,7 @@ impl WaveTerms {
             }
         }
         let e1 = Complex4::splat(Complex64::new(-EULER_GAMMA, 0.0)) - ln_z - sum;
-        let modulus = z.re.exp();
-        let (sin, cos) = z.im.sin_cos();
-        let exp_z = Complex4 {
-            re: modulus * cos,
-            im: modulus * sin,
-        };
+        let exp_z = z.exp();
         let g = e1 * exp_z;
         let f_integral = g + ln_z;
         let g_integral = f_integral + z * ln_z - z;

@@ -1,7 +1,8 @@
 //! The hull sweep (`HullSections`) reuses work across frequencies: the
 //! logarithmic influences of each mesh (`RankineCache`) and, in the strip
 //! stage, the Haskind panel weights of each mesh. A mesh is identified by
-//! its panels, not by its panel counts: a coarse mesh of one frequency can
+//! its key (the requested counts and whether it is the refined one), not
+//! by the counts of its panels: a coarse mesh of one frequency can
 //! have the same counts as the refined mesh of another (here: the
 //! 1000-footer's sections up to ω²B/2g = 40, where the wave-resolution
 //! rule raises the panel count through a factor of 8). Reference: every
