@@ -6,6 +6,7 @@ mod diffraction;
 mod e1;
 mod hull;
 mod irregular;
+mod lid;
 mod multipole;
 mod radiation;
 mod rectangle;
