@@ -90,16 +90,12 @@ fn section(c: &mut Criterion) {
             )
         })
         .collect();
-    // In groups of eight, as the panel integrals evaluate them.
+    // As the panel integrals evaluate them (eight at a time on the grid).
+    let mut terms = vec![WaveTerms::ZERO; points.len()];
     c.bench_function("wave_terms_64_points", |b| {
         b.iter(|| {
-            points
-                .chunks_exact(8)
-                .flat_map(|z| {
-                    WaveTerms::new8(black_box([z[0], z[1], z[2], z[3], z[4], z[5], z[6], z[7]]))
-                })
-                .map(|t| t.g_integral)
-                .sum::<Complex64>()
+            WaveTerms::all_into(black_box(&points), &mut terms);
+            terms.iter().map(|t| t.g_integral).sum::<Complex64>()
         })
     });
     c.bench_function("exp_e1_fast_cell_corner", |b| {

@@ -169,6 +169,9 @@ pub fn add_logarithmic(row: &mut [Influence], logs: &[[f64; 3]]) {
 pub struct RowScratch {
     arguments: Vec<Complex64>,
     terms: Vec<WaveTerms>,
+    /// Halves (2 × panel + 0 for the panel, 1 for its mirror) split at the
+    /// field point's vertical, in order.
+    splits: Vec<usize>,
     /// The logarithmic rows' storage and one such row.
     pub log: LogScratch,
     log_row: Vec<[f64; 3]>,
@@ -397,7 +400,7 @@ pub fn logarithmic_row_into(
 /// ∫ R over every source panel and its mirror seen from `p` (the
 /// frequency-dependent part, wavenumber `k` > 0). The wave terms of all
 /// distinct panel ends (consecutive panels share one) and of their mirror
-/// images are evaluated first, four at a time ([`WaveTerms::new4`]).
+/// images are evaluated first ([`WaveTerms::all_into`]).
 pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
     wave_row_of(k, p, &SourceSet::new(sources))
 }
@@ -423,26 +426,41 @@ pub fn wave_row_into(
     let mirrored = vertices.iter().map(|&q| wave_argument(k, p, [-q[0], q[1]]));
     scratch.arguments.clear();
     scratch.arguments.extend(direct.chain(mirrored));
+    // The points where halves cross the field point's vertical join the
+    // same evaluation (not one by one later).
+    scratch.splits.clear();
+    for (j, halves) in sources.halves.iter().enumerate() {
+        for (h, half) in halves.iter().enumerate() {
+            if let Some(c) = split_point(k, p, half) {
+                scratch.splits.push(2 * j + h);
+                scratch.arguments.push(wave_argument(k, p, c));
+            }
+        }
+    }
     // Same length from row to row of a matrix: no refill.
     scratch
         .terms
         .resize(scratch.arguments.len(), WaveTerms::ZERO);
     wave_terms_into(&scratch.arguments, &mut scratch.terms);
-    let (direct, mirrored) = scratch.terms.split_at(vertices.len());
+    let (direct, rest) = scratch.terms.split_at(vertices.len());
+    let (mirrored, at_splits) = rest.split_at(vertices.len());
+    let mut splits = scratch.splits.iter().zip(at_splits).peekable();
+    let mut split_of = |id: usize| splits.next_if(|(&s, _)| s == id).map(|(_, t)| t);
     let two_ln_k = 2.0 * k.ln();
     row.reserve(sources.len());
-    for ([source, mirror], &[a, b]) in sources.halves.iter().zip(&sources.ends) {
+    for (j, ([source, mirror], &[a, b])) in sources.halves.iter().zip(&sources.ends).enumerate() {
         // Accumulated by value (in registers: a partial update through a
         // reference forced store-to-load stalls, measured 10 % of a solve).
-        let direct_part = wave_half(k, two_ln_k, p, source, &direct[a], &direct[b]);
+        let split = split_of(2 * j);
+        let direct_part = wave_half(k, two_ln_k, p, source, &direct[a], &direct[b], split);
         // The mirror image runs from the image of b to that of a.
-        let mirror_part = wave_half(k, two_ln_k, p, mirror, &mirrored[b], &mirrored[a]);
+        let split = split_of(2 * j + 1);
+        let mirror_part = wave_half(k, two_ln_k, p, mirror, &mirrored[b], &mirrored[a], split);
         row.push(direct_part.plus(mirror_part));
     }
 }
 
-/// The wave terms at every argument of `arguments`, eight (then four) at
-/// a time ([`WaveTerms::new8`], [`WaveTerms::new4`]).
+/// The wave terms at every argument of `arguments` ([`WaveTerms::all_into`]).
 pub(super) fn wave_terms_of(arguments: &[Complex64]) -> Vec<WaveTerms> {
     let mut terms = vec![WaveTerms::ZERO; arguments.len()];
     wave_terms_into(arguments, &mut terms);
@@ -451,22 +469,7 @@ pub(super) fn wave_terms_of(arguments: &[Complex64]) -> Vec<WaveTerms> {
 
 /// [`wave_terms_of`] written into `terms` (of the same length).
 fn wave_terms_into(arguments: &[Complex64], terms: &mut [WaveTerms]) {
-    let whole = arguments.len() / 8 * 8;
-    let (terms, rest) = terms[..arguments.len()].split_at_mut(whole);
-    for (chunk, out) in arguments[..whole]
-        .chunks_exact(8)
-        .zip(terms.chunks_exact_mut(8))
-    {
-        let z = [
-            chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7],
-        ];
-        WaveTerms::new8_into(z, out);
-    }
-    for (part, out) in arguments[whole..].chunks(4).zip(rest.chunks_mut(4)) {
-        let mut z = [Complex64::new(0.0, 0.0); 4];
-        z[..part.len()].copy_from_slice(part);
-        out.copy_from_slice(&WaveTerms::new4(z)[..part.len()]);
-    }
+    WaveTerms::all_into(arguments, terms);
 }
 
 /// w = K(z + z_Q + i|y − y_Q|) of vertex `q` seen from `p`.
@@ -481,7 +484,9 @@ fn wave_terms(k: f64, p: [f64; 2], q: [f64; 2]) -> WaveTerms {
 }
 
 /// ∫ R over one panel (`half`) seen from `p`: in closed form from the end
-/// values `va`, `vb`, or by quadrature when the panel is short against
+/// values `va`, `vb` (and, for a panel crossing the field point's
+/// vertical, the value `split` at the crossing, [`split_point`], if
+/// already evaluated), or by quadrature when the panel is short against
 /// the wave ([`SHORT_PANEL`]).
 #[inline(always)]
 pub(super) fn wave_half(
@@ -491,14 +496,23 @@ pub(super) fn wave_half(
     half: &Half,
     va: &WaveTerms,
     vb: &WaveTerms,
+    split: Option<&WaveTerms>,
 ) -> Influence {
     let (xa, xb) = (p[0] - half.panel.a[0], p[0] - half.panel.b[0]);
     if k * half.length < SHORT_PANEL || xa * xb < 0.0 {
-        wave_half_special(k, two_ln_k, p, half, va, vb)
+        wave_half_special(k, two_ln_k, p, half, va, vb, split)
     } else {
         let s = if xa + xb < 0.0 { -1.0 } else { 1.0 };
         wave_segment(k, two_ln_k, half.tangent, half.length, va, vb, s)
     }
+}
+
+/// Where `half` crosses the vertical of `p` (when it is integrated in
+/// closed form: not short against the wave, [`SHORT_PANEL`]).
+#[inline(always)]
+fn split_point(k: f64, p: [f64; 2], half: &Half) -> Option<[f64; 2]> {
+    let (xa, xb) = (p[0] - half.panel.a[0], p[0] - half.panel.b[0]);
+    (xa * xb < 0.0 && k * half.length >= SHORT_PANEL).then(|| half.panel.point(xa / (xa - xb)))
 }
 
 /// [`wave_half`] of a panel short against the wave (quadrature) or
@@ -511,15 +525,16 @@ fn wave_half_special(
     half: &Half,
     va: &WaveTerms,
     vb: &WaveTerms,
+    split: Option<&WaveTerms>,
 ) -> Influence {
-    if k * half.length < SHORT_PANEL {
+    let Some(c) = split_point(k, p, half) else {
         return wave_panel_quadrature(k, p, &half.panel);
-    }
+    };
+    let vc = split.copied().unwrap_or_else(|| wave_terms(k, p, c));
     // The panel crosses y_Q = y: split there.
     let (panel, l, t) = (&half.panel, half.length, half.tangent);
     let (xa, xb) = (p[0] - panel.a[0], p[0] - panel.b[0]);
     let u = xa / (xa - xb);
-    let vc = wave_terms(k, p, panel.point(u));
     let mut out = Influence::ZERO;
     for (ell, v0, v1, x) in [(u * l, va, &vc, xa), ((1.0 - u) * l, &vc, vb, xb)] {
         if ell > 1e-12 * l {

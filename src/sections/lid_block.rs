@@ -54,7 +54,7 @@ impl LidWaveBlock {
                     a: vertices[v],
                     b: vertices[v + 1],
                 });
-                wave_half(k, two_ln_k, p, &half, &terms[v], &terms[v + 1])
+                wave_half(k, two_ln_k, p, &half, &terms[v], &terms[v + 1], None)
             })
             .collect();
         integrals.reverse();

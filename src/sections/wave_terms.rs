@@ -18,10 +18,10 @@
 //!   [`super::e1`]).
 //!
 //! The first two run on four lanes at once ([`crate::elementary::Complex4`]);
-//! a group of four mixing regions evaluates each region's lanes together,
-//! and eight points on the grid run as two interleaved groups of four
-//! ([`WaveTerms::new8`]: the two series are independent dependency chains
-//! that the processor overlaps, 8 % faster per section solve).
+//! [`WaveTerms::all_into`] sorts the points of a row by region, and eight
+//! points on the grid run as two interleaved groups of four (two
+//! independent dependency chains that the processor overlaps, 8 % faster
+//! per section solve).
 //! Tests check every path against the direct evaluation to 2e-12.
 
 use super::e1::{e1_series_with_log, exp_e1_to, uses_series, EULER_GAMMA};
@@ -53,41 +53,8 @@ impl WaveTerms {
         }
     }
 
-    /// [`WaveTerms::new`] of four points at once: the lanes of each
-    /// region together (a stand-in point fills the other lanes).
-    pub fn new4(z: [Complex64; 4]) -> [WaveTerms; 4] {
-        let region = [
-            Region::of(z[0]),
-            Region::of(z[1]),
-            Region::of(z[2]),
-            Region::of(z[3]),
-        ];
-        if region == [Region::Grid; 4] {
-            return Self::on_grid4(z);
-        }
-        let mut out = [WaveTerms::ZERO; 4];
-        let fill = |kind: Region, stand_in: Complex64| {
-            let mut lanes = [stand_in; 4];
-            for l in (0..4).filter(|&l| region[l] == kind) {
-                lanes[l] = z[l];
-            }
-            lanes
-        };
-        if region.contains(&Region::Grid) {
-            let grid = Self::on_grid4(fill(Region::Grid, Complex64::new(-TABLE_MIN, TABLE_MIN)));
-            copy_lanes(&mut out, &grid, &region, Region::Grid);
-        }
-        if region.contains(&Region::Near) {
-            let near = Self::near4(fill(Region::Near, Complex64::new(-0.5, 0.5)));
-            copy_lanes(&mut out, &near, &region, Region::Near);
-        }
-        for l in (0..4).filter(|&l| region[l] == Region::Other) {
-            out[l] = Self::other(z[l]);
-        }
-        out
-    }
-
-    pub(super) const ZERO: WaveTerms = WaveTerms {
+    /// All four terms zero (a placeholder for output buffers).
+    pub const ZERO: WaveTerms = WaveTerms {
         exp_e1: Complex64::new(0.0, 0.0),
         f_integral: Complex64::new(0.0, 0.0),
         g_integral: Complex64::new(0.0, 0.0),
@@ -104,32 +71,74 @@ impl WaveTerms {
         }
     }
 
-    /// [`WaveTerms::new4`] of four points on the grid (Im z ≥ 0).
+    /// Four points on the grid (Im z ≥ 0).
     fn on_grid4(z: [Complex64; 4]) -> [WaveTerms; 4] {
         Self::from_expansion(Expansion::about_nearest_nodes(z))
     }
 
-    /// [`WaveTerms::new4`] of eight points: two groups of four together
-    /// when all eight are on the grid (the two series overlap in the
-    /// processor), else four by four.
-    pub fn new8(z: [Complex64; 8]) -> [WaveTerms; 8] {
-        let mut out = [WaveTerms::ZERO; 8];
-        Self::new8_into(z, &mut out);
-        out
-    }
-
-    /// [`WaveTerms::new8`] written into `out` (no intermediate copies).
-    pub fn new8_into(z: [Complex64; 8], out: &mut [WaveTerms]) {
+    /// Eight points on the grid (Im z ≥ 0) into `out`: two groups of four
+    /// together (the two series overlap in the processor).
+    #[inline(always)]
+    fn on_grid8_into(z: &[Complex64], out: &mut [WaveTerms]) {
         let low = [z[0], z[1], z[2], z[3]];
         let high = [z[4], z[5], z[6], z[7]];
+        let [a, b] = Expansion::about_nearest_nodes_pair([low, high]);
         let (out_low, out_high) = out[..8].split_at_mut(4);
-        if z.iter().all(|z| Region::of(*z) == Region::Grid) {
-            let [a, b] = Expansion::about_nearest_nodes_pair([low, high]);
-            Self::from_expansion_into(a, out_low);
-            Self::from_expansion_into(b, out_high);
-        } else {
-            out_low.copy_from_slice(&Self::new4(low));
-            out_high.copy_from_slice(&Self::new4(high));
+        Self::from_expansion_into(a, out_low);
+        Self::from_expansion_into(b, out_high);
+    }
+
+    /// The terms at every point of `z`, written into `out` (of the same
+    /// length). Runs of eight grid points (the common case) go straight to
+    /// [`WaveTerms::on_grid8_into`]; the points of other runs are sorted by
+    /// region as they come, the grid ones again evaluated eight at a time,
+    /// the near-zero ones four at a time, so that a few near-zero points
+    /// do not send whole groups of eight to slower paths (3 % of a section
+    /// solve) and only the last grid group of a call may be short.
+    pub fn all_into(z: &[Complex64], out: &mut [WaveTerms]) {
+        let out = &mut out[..z.len()];
+        let mut grid = Pending::<8>::new(Complex64::new(-TABLE_MIN, TABLE_MIN));
+        let mut near = Pending::<4>::new(Complex64::new(-0.5, 0.5));
+        let whole = z.len() / 8 * 8;
+        for (c, chunk) in z[..whole].chunks_exact(8).enumerate() {
+            if chunk.iter().all(|z| Region::of(*z) == Region::Grid) {
+                Self::on_grid8_into(chunk, &mut out[8 * c..]);
+                continue;
+            }
+            for (i, &z) in chunk.iter().enumerate() {
+                Self::sort_into(8 * c + i, z, &mut grid, &mut near, out);
+            }
+        }
+        for (i, &z) in z.iter().enumerate().skip(whole) {
+            Self::sort_into(i, z, &mut grid, &mut near, out);
+        }
+        grid.flush_grid(out);
+        near.flush_near(out);
+    }
+
+    /// Point `i` of [`WaveTerms::all_into`] into its region's group.
+    #[inline(always)]
+    fn sort_into(
+        i: usize,
+        z: Complex64,
+        grid: &mut Pending<8>,
+        near: &mut Pending<4>,
+        out: &mut [WaveTerms],
+    ) {
+        {
+            match Region::of(z) {
+                Region::Grid => {
+                    if grid.push(i, z) {
+                        grid.flush_grid(out);
+                    }
+                }
+                Region::Near => {
+                    if near.push(i, z) {
+                        near.flush_near(out);
+                    }
+                }
+                Region::Other => out[i] = Self::other(z),
+            }
         }
     }
 
@@ -167,7 +176,7 @@ impl WaveTerms {
         lanes_into(g, f_integral, g_integral, wave, out);
     }
 
-    /// [`WaveTerms::new4`] of four points with 0 < |z| < 1.5, Im z ≥ 0:
+    /// Four points with 0 < |z| < 1.5, Im z ≥ 0:
     /// the power series of E1 on four lanes, run until every lane has
     /// converged; arg z and e^z from `wide`, ln |z| by [`ln_all`].
     fn near4(z: [Complex64; 4]) -> [WaveTerms; 4] {
@@ -253,6 +262,69 @@ impl WaveTerms {
     }
 }
 
+/// Up to `N` points of one region waiting for their group, with their
+/// places in the output; unused lanes hold a stand-in point of the region.
+struct Pending<const N: usize> {
+    z: [Complex64; N],
+    index: [usize; N],
+    len: usize,
+    stand_in: Complex64,
+}
+
+impl<const N: usize> Pending<N> {
+    fn new(stand_in: Complex64) -> Self {
+        Self {
+            z: [stand_in; N],
+            index: [0; N],
+            len: 0,
+            stand_in,
+        }
+    }
+
+    /// Adds a point; true when the group is full.
+    #[inline(always)]
+    fn push(&mut self, i: usize, z: Complex64) -> bool {
+        self.z[self.len] = z;
+        self.index[self.len] = i;
+        self.len += 1;
+        self.len == N
+    }
+
+    /// Writes the evaluated lanes to their places and empties the group.
+    fn scatter(&mut self, terms: &[WaveTerms], out: &mut [WaveTerms]) {
+        for l in 0..self.len {
+            out[self.index[l]] = terms[l];
+        }
+        self.len = 0;
+        self.z = [self.stand_in; N];
+    }
+}
+
+impl Pending<8> {
+    /// Evaluates the waiting grid points (one group of four if no more).
+    fn flush_grid(&mut self, out: &mut [WaveTerms]) {
+        let mut terms = [WaveTerms::ZERO; 8];
+        match self.len {
+            0 => return,
+            1..=4 => terms[..4].copy_from_slice(&WaveTerms::on_grid4([
+                self.z[0], self.z[1], self.z[2], self.z[3],
+            ])),
+            _ => WaveTerms::on_grid8_into(&self.z, &mut terms),
+        }
+        self.scatter(&terms, out);
+    }
+}
+
+impl Pending<4> {
+    /// Evaluates the waiting near-zero points.
+    fn flush_near(&mut self, out: &mut [WaveTerms]) {
+        if self.len > 0 {
+            let terms = WaveTerms::near4(self.z);
+            self.scatter(&terms, out);
+        }
+    }
+}
+
 /// Where a point is evaluated (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Region {
@@ -272,13 +344,6 @@ impl Region {
         } else {
             Region::Other
         }
-    }
-}
-
-/// Copies the lanes of `region` `kind` from `from` into `out`.
-fn copy_lanes(out: &mut [WaveTerms; 4], from: &[WaveTerms; 4], region: &[Region; 4], kind: Region) {
-    for l in (0..4).filter(|&l| region[l] == kind) {
-        out[l] = from[l];
     }
 }
 
@@ -323,7 +388,7 @@ mod tests {
         ]
     }
 
-    /// Groups of four and of eight mixing every region (grid, near zero,
+    /// Lists of points mixing every region (grid, near zero,
     /// the lower half-plane, beyond the extent, zero itself) against the
     /// direct evaluation of each point: 2e-12.
     #[test]
@@ -349,19 +414,17 @@ mod tests {
                 );
             }
         };
-        for chunk in points.chunks(4) {
-            let z = [chunk[0], chunk[1], chunk[2], chunk[3]];
-            for (fast, z) in WaveTerms::new4(z).iter().zip(z) {
-                check(fast, z);
-            }
-        }
-        // Eight at a time: mixed groups, and groups all on the grid (two
-        // series together).
+        // Every list length up to 20 (runs of eight, short last groups of
+        // each region), the whole mixed list, and a list all on the grid.
         let grid: Vec<Complex64> = points.iter().skip(1).step_by(5).copied().collect();
-        for chunk in points.chunks_exact(8).chain(grid.chunks_exact(8)) {
-            let z: [Complex64; 8] = std::array::from_fn(|l| chunk[l]);
-            for (fast, z) in WaveTerms::new8(z).iter().zip(z) {
-                check(fast, z);
+        let lists = (1..=20)
+            .map(|n| &points[3 * n..4 * n])
+            .chain([&points[..], &grid[..]]);
+        for z in lists {
+            let mut fast = vec![WaveTerms::ZERO; z.len()];
+            WaveTerms::all_into(z, &mut fast);
+            for (fast, z) in fast.iter().zip(z) {
+                check(fast, *z);
             }
         }
     }
