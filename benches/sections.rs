@@ -8,7 +8,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
-use springing::linalg::ComplexLu;
+use springing::linalg::{ComplexLu, RankOneImaginaryLu};
 use springing::sections::coefficients::{RankineCache, SectionSolver};
 use springing::sections::e1::exp_e1;
 use springing::sections::geometry::SectionShape;
@@ -61,6 +61,13 @@ fn section(c: &mut Criterion) {
     let rhs = vec![Complex64::new(1.0, 0.0); n];
     c.bench_function(&format!("dense_complex_lu_{n}"), |b| {
         b.iter(|| ComplexLu::new(black_box(matrix.clone())).solve(&rhs))
+    });
+    // What the section solve factorises instead (radiation.rs: a real
+    // matrix with a rank-one imaginary part).
+    let real = faer::Mat::<f64>::from_fn(n, n, |i, j| matrix[(i, j)].re);
+    let (row, column) = (vec![0.1; n], vec![1.0; n]);
+    c.bench_function(&format!("real_plus_rank_one_lu_{n}"), |b| {
+        b.iter(|| RankOneImaginaryLu::new(black_box(real.clone()), &row, &column).solve(&rhs))
     });
     let k = omega * omega / g;
     c.bench_function("pulsating_source", |b| {

@@ -1,5 +1,5 @@
-//! Dense complex linear systems A x = b by LU with partial pivoting
-//! (P A = L U), on faer's blocked kernels, always sequential: the callers
+//! Dense real and complex linear systems A x = b by LU with partial
+//! pivoting (P A = L U), on faer's blocked kernels, always sequential: the callers
 //! already run in parallel over frequencies and sections, and a
 //! sequential factorisation gives the same bits whatever the thread
 //! count. (On the 50–150-unknown section systems it is ≈ 3× faster than
@@ -8,25 +8,49 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::perm::PermRef;
+use faer::traits::ComplexField;
 use faer::{Conj, Mat, Par};
 use num_complex::Complex64;
 
-/// The LU factors of a square complex matrix.
+/// A matrix entry type the LU works on: f64 or Complex64.
+pub trait Scalar: ComplexField + Copy {
+    /// |x|.
+    fn magnitude(&self) -> f64;
+}
+
+impl Scalar for f64 {
+    fn magnitude(&self) -> f64 {
+        self.abs()
+    }
+}
+
+impl Scalar for Complex64 {
+    fn magnitude(&self) -> f64 {
+        self.norm()
+    }
+}
+
+/// The LU factors of a square matrix.
 #[derive(Debug, Clone)]
-pub struct ComplexLu {
+pub struct DenseLu<T> {
     /// L (unit lower, below the diagonal) and U, packed.
-    factors: Mat<Complex64>,
+    factors: Mat<T>,
     forward: Vec<usize>,
     inverse: Vec<usize>,
 }
 
-impl ComplexLu {
+/// The LU factors of a square complex matrix.
+pub type ComplexLu = DenseLu<Complex64>;
+/// The LU factors of a square real matrix.
+pub type RealLu = DenseLu<f64>;
+
+impl<T: Scalar> DenseLu<T> {
     /// Factorises `matrix` (square).
-    pub fn new(mut matrix: Mat<Complex64>) -> ComplexLu {
+    pub fn new(mut matrix: Mat<T>) -> DenseLu<T> {
         let n = matrix.nrows();
-        assert_eq!(n, matrix.ncols(), "ComplexLu needs a square matrix");
+        assert_eq!(n, matrix.ncols(), "DenseLu needs a square matrix");
         let (mut forward, mut inverse) = (vec![0usize; n], vec![0usize; n]);
-        let mut buffer = MemBuffer::new(factor::lu_in_place_scratch::<usize, Complex64>(
+        let mut buffer = MemBuffer::new(factor::lu_in_place_scratch::<usize, T>(
             n,
             n,
             Par::Seq,
@@ -40,22 +64,36 @@ impl ComplexLu {
             MemStack::new(&mut buffer),
             Default::default(),
         );
-        ComplexLu {
+        DenseLu {
             factors: matrix,
             forward,
             inverse,
         }
     }
 
-    /// x with A x = `rhs`; None when x is not finite (A singular to
-    /// working precision).
-    pub fn solve(&self, rhs: &[Complex64]) -> Option<Vec<Complex64>> {
+    /// Smallest over largest |U_ii|: a cheap lower estimate of 1/cond(A)
+    /// (0 for a singular matrix).
+    pub fn pivot_ratio(&self) -> f64 {
         let n = self.factors.nrows();
-        assert_eq!(rhs.len(), n, "right-hand side length");
-        let mut x = Mat::<Complex64>::from_fn(n, 1, |i, _| rhs[i]);
-        let mut buffer = MemBuffer::new(solve::solve_in_place_scratch::<usize, Complex64>(
+        let (lo, hi) = (0..n)
+            .map(|i| self.factors[(i, i)].magnitude())
+            .fold((f64::INFINITY, 0.0_f64), |(lo, hi), u| {
+                (lo.min(u), hi.max(u))
+            });
+        if hi > 0.0 && lo.is_finite() {
+            lo / hi
+        } else {
+            0.0
+        }
+    }
+
+    /// Solves A X = `rhs` for every column of `rhs` in place.
+    pub fn solve_columns(&self, rhs: &mut Mat<T>) {
+        let n = self.factors.nrows();
+        assert_eq!(rhs.nrows(), n, "right-hand side length");
+        let mut buffer = MemBuffer::new(solve::solve_in_place_scratch::<usize, T>(
             n,
-            1,
+            rhs.ncols(),
             Par::Seq,
         ));
         solve::solve_in_place_with_conj(
@@ -63,11 +101,96 @@ impl ComplexLu {
             self.factors.as_ref(),
             PermRef::new_checked(&self.forward, &self.inverse, n),
             Conj::No,
-            x.as_mut(),
+            rhs.as_mut(),
             Par::Seq,
             MemStack::new(&mut buffer),
         );
-        let x: Vec<Complex64> = (0..n).map(|i| x[(i, 0)]).collect();
+    }
+
+    /// x with A x = `rhs`; None when x is not finite (A singular to
+    /// working precision).
+    pub fn solve(&self, rhs: &[T]) -> Option<Vec<T>> {
+        let mut x = Mat::<T>::from_fn(rhs.len(), 1, |i, _| rhs[i]);
+        self.solve_columns(&mut x);
+        let x: Vec<T> = (0..rhs.len()).map(|i| x[(i, 0)]).collect();
+        x.iter().all(|v| v.magnitude().is_finite()).then_some(x)
+    }
+}
+
+/// Below this [`DenseLu::pivot_ratio`] of the real part,
+/// [`RankOneImaginaryLu`] factorises the complex matrix instead: the
+/// Sherman–Morrison route loses about cond(A_R)·ε, which would reach
+/// 1e-8 there.
+pub const RANK_ONE_PIVOT_RATIO: f64 = 1e-8;
+
+/// Solves (A_R + i c vᵀ) x = b, a real matrix with a rank-one imaginary
+/// part (the free-surface source matrices of a symmetric section,
+/// THEORY.md §4: see [`crate::sections::radiation`]), by one real LU and
+/// the Sherman–Morrison formula
+///
+/// ```text
+/// A_R x₀ = b,  A_R y = c,   x = x₀ − i y (vᵀx₀)/(1 + i vᵀy)
+/// ```
+///
+/// (1 + i vᵀy ≠ 0 since vᵀy is real): a real factorisation costs a
+/// quarter of a complex one. A_R alone can be singular at isolated
+/// frequencies where A is not; there (pivot ratio below
+/// [`RANK_ONE_PIVOT_RATIO`]) the complex matrix is factorised instead.
+#[derive(Debug, Clone)]
+pub enum RankOneImaginaryLu {
+    /// The real factors with y = A_R⁻¹ c and v.
+    ShermanMorrison {
+        real: RealLu,
+        y: Vec<f64>,
+        v: Vec<f64>,
+    },
+    /// The complex factors of A_R + i c vᵀ.
+    Complex(ComplexLu),
+}
+
+impl RankOneImaginaryLu {
+    /// Factorises A_R + i c vᵀ from `real` = A_R, `c` and `v`.
+    pub fn new(real: Mat<f64>, c: &[f64], v: &[f64]) -> RankOneImaginaryLu {
+        let n = real.nrows();
+        assert!(c.len() == n && v.len() == n, "rank-one factor lengths");
+        let lu = RealLu::new(real.clone());
+        if lu.pivot_ratio() >= RANK_ONE_PIVOT_RATIO {
+            let mut y = Mat::<f64>::from_fn(n, 1, |i, _| c[i]);
+            lu.solve_columns(&mut y);
+            return RankOneImaginaryLu::ShermanMorrison {
+                real: lu,
+                y: (0..n).map(|i| y[(i, 0)]).collect(),
+                v: v.to_vec(),
+            };
+        }
+        RankOneImaginaryLu::Complex(ComplexLu::new(Mat::from_fn(n, n, |i, j| {
+            Complex64::new(real[(i, j)], c[i] * v[j])
+        })))
+    }
+
+    /// Whether the Sherman–Morrison route is taken.
+    pub fn is_rank_one(&self) -> bool {
+        matches!(self, RankOneImaginaryLu::ShermanMorrison { .. })
+    }
+
+    /// x with (A_R + i c vᵀ) x = `rhs`; None when x is not finite.
+    pub fn solve(&self, rhs: &[Complex64]) -> Option<Vec<Complex64>> {
+        let (real, y, v) = match self {
+            RankOneImaginaryLu::Complex(lu) => return lu.solve(rhs),
+            RankOneImaginaryLu::ShermanMorrison { real, y, v } => (real, y, v),
+        };
+        let n = rhs.len();
+        let mut x0 = Mat::<f64>::from_fn(n, 2, |i, c| if c == 0 { rhs[i].re } else { rhs[i].im });
+        real.solve_columns(&mut x0);
+        let vx0 = (0..n).fold(Complex64::new(0.0, 0.0), |acc, i| {
+            acc + Complex64::new(x0[(i, 0)], x0[(i, 1)]) * v[i]
+        });
+        let vy: f64 = v.iter().zip(y).map(|(v, y)| v * y).sum();
+        let alpha = vx0 / Complex64::new(1.0, vy);
+        let i_alpha = Complex64::new(0.0, 1.0) * alpha;
+        let x: Vec<Complex64> = (0..n)
+            .map(|i| Complex64::new(x0[(i, 0)], x0[(i, 1)]) - i_alpha * y[i])
+            .collect();
         x.iter()
             .all(|v| v.re.is_finite() && v.im.is_finite())
             .then_some(x)
@@ -100,8 +223,60 @@ mod tests {
             assert!((u - v).norm() < 1e-11 * (1.0 + v.norm()));
         }
         let singular = Mat::<Complex64>::from_fn(3, 3, |i, _| Complex64::new(i as f64, 0.0));
-        assert!(ComplexLu::new(singular)
-            .solve(&[Complex64::new(1.0, 0.0); 3])
-            .is_none());
+        let lu = ComplexLu::new(singular);
+        assert!(lu.solve(&[Complex64::new(1.0, 0.0); 3]).is_none());
+        assert_eq!(lu.pivot_ratio(), 0.0);
+    }
+
+    #[test]
+    fn solves_a_real_system_with_several_right_hand_sides() {
+        let n = 30;
+        let a = |i: usize, j: usize| {
+            ((i * 5 + j * 7) % 13) as f64 + if i == j { 25.0 } else { (i + j) as f64 * 0.1 }
+        };
+        let lu = RealLu::new(Mat::from_fn(n, n, a));
+        let x_true = Mat::<f64>::from_fn(n, 3, |i, c| (i as f64 + 1.0) * (c as f64 - 1.2));
+        let mut x =
+            Mat::<f64>::from_fn(n, 3, |i, c| (0..n).map(|j| a(i, j) * x_true[(j, c)]).sum());
+        lu.solve_columns(&mut x);
+        for c in 0..3 {
+            for i in 0..n {
+                assert!((x[(i, c)] - x_true[(i, c)]).abs() < 1e-12 * (1.0 + x_true[(i, c)].abs()));
+            }
+        }
+        assert!(lu.pivot_ratio() > 0.1 && lu.pivot_ratio() <= 1.0);
+    }
+
+    /// Against the complex LU of the assembled matrix, on a regular real
+    /// part (Sherman–Morrison) and on a singular one (the fallback).
+    #[test]
+    fn rank_one_imaginary_part_matches_the_complex_solve() {
+        let n = 25;
+        let c: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        let v: Vec<f64> = (0..n).map(|j| 1.0 + (j as f64 * 0.3).sin()).collect();
+        let rhs: Vec<Complex64> = (0..n)
+            .map(|i| Complex64::new(1.0 + i as f64, (i as f64).sqrt()))
+            .collect();
+        let regular =
+            |i: usize, j: usize| ((i * 3 + j * 5) % 7) as f64 + if i == j { 9.0 } else { 0.0 };
+        // Rank n − 1: the last row repeats the first.
+        let singular = |i: usize, j: usize| regular(if i == n - 1 { 0 } else { i }, j);
+        for (real, rank_one) in [
+            (&regular as &dyn Fn(usize, usize) -> f64, true),
+            (&singular, false),
+        ] {
+            let lu = RankOneImaginaryLu::new(Mat::from_fn(n, n, real), &c, &v);
+            assert_eq!(lu.is_rank_one(), rank_one);
+            let complex = Mat::from_fn(n, n, |i, j| Complex64::new(real(i, j), c[i] * v[j]));
+            let x = lu.solve(&rhs).expect("A is regular");
+            for i in 0..n {
+                let ax: Complex64 = (0..n).map(|j| complex[(i, j)] * x[j]).sum();
+                assert!(
+                    (ax - rhs[i]).norm() < 1e-11 * rhs[i].norm(),
+                    "{i}: {ax} vs {}",
+                    rhs[i]
+                );
+            }
+        }
     }
 }

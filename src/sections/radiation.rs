@@ -32,6 +32,22 @@
 //! At infinite frequency (rigid lid, φ = 0 on z = 0) G = ln r − ln r₂,
 //! integrated exactly; no irregular frequencies exist there.
 //!
+//! **The solve.** Only the wave term 2πi e^{w̄} of R is imaginary, and
+//! over a source panel j and its mirror j' its imaginary part separates:
+//!
+//! ```text
+//! Im ∫_{j ∪ j'} G(P, Q) ds = 2π ∫_j e^{K(z+z_Q)} [cos K(y−y_Q) + cos K(y+y_Q)] ds
+//!                          = 4π e^{Kz} cos(Ky) · v_j,   v_j = ∫_j e^{K z_Q} cos(K y_Q) ds
+//! ```
+//!
+//! so the influence matrix is A_R + i c vᵀ with A_R real and c_i the
+//! normal (body) or vertical (lid) derivative of 4π e^{Kz} cos(Ky) at
+//! P_i. It is solved by one real LU and the Sherman–Morrison formula
+//! ([`crate::linalg::RankOneImaginaryLu`]: half the time of the complex
+//! LU on the 48 unknowns of the benchmark section), and the same v_j give
+//! the far field, C = 2 Σ σ_j v_j. A unit test checks the structure on
+//! the assembled rows to 1e-12.
+//!
 //! Force for heave ζ e^{iωt}: the potential is iωζ φ, the pressure
 //! ρω²ζφ, so a − i b/ω = −ρ ∮ φ n_z dl (THEORY §4). The far field
 //! φ → 2πi e^{Kz} e^{−iK|y|} C gives the radiated wave amplitude per unit
@@ -44,9 +60,9 @@ use super::influence::{
 };
 use super::lid_block::{LidLogBlock, LidWaveBlock};
 use super::panel::Panel;
-use crate::elementary::{exp4_parts, exp_mean};
+use crate::elementary::exp_mean;
 use crate::error::SectionError;
-use crate::linalg::ComplexLu;
+use crate::linalg::RankOneImaginaryLu;
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -171,7 +187,12 @@ impl SymmetricSolution {
         let nb = mesh.body.len();
         let n = nb + lid.len();
         let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
-        let mut matrix = Mat::<Complex64>::zeros(n, n);
+        let mut matrix = Mat::<f64>::zeros(n, n);
+        let mut row_factors = vec![0.0; n];
+        let column_factors = match k {
+            Some(k) => wave_moments(k, &sources),
+            None => vec![0.0; n],
+        };
         let mut potential = vec![Complex64::new(0.0, 0.0); nb * n];
         let mut rhs = vec![Complex64::new(0.0, 0.0); n];
         let cached = rankine.filter(|r| r.entries.len() == n * n);
@@ -216,20 +237,25 @@ impl SymmetricSolution {
                 }
                 _ => influence_row_into(k, p, &source_set, Some(i), logs, &mut scratch, &mut row),
             }
+            // The real part only: the imaginary part is the rank-one
+            // c vᵀ (module doc), with c_i from the collocation point.
             for (j, inf) in row.iter().enumerate() {
                 if on_body {
-                    matrix[(i, j)] = inf.d_dy * normal[0] + inf.d_dz * normal[1];
+                    matrix[(i, j)] = inf.d_dy.re * normal[0] + inf.d_dz.re * normal[1];
                     potential[i * n + j] = inf.value;
                 } else {
-                    matrix[(i, j)] = inf.d_dz;
+                    matrix[(i, j)] = inf.d_dz.re;
                 }
+            }
+            if let Some(k) = k {
+                row_factors[i] = wave_row_factor(k, p, on_body.then_some(normal));
             }
         }
         let omega_value = match frequency {
             Frequency::Finite(w) => w,
             Frequency::Infinite => f64::INFINITY,
         };
-        let sigma = ComplexLu::new(matrix)
+        let sigma = RankOneImaginaryLu::new(matrix, &row_factors, &column_factors)
             .solve(&rhs)
             .ok_or(SectionError::SingularSystem {
                 omega: omega_value,
@@ -247,27 +273,50 @@ impl SymmetricSolution {
     }
 
     /// C of the far field φ → 2πi e^{Kz} e^{−iK|y|} C (finite frequency):
-    /// C = Σ_j σ_j ∫_{j ∪ j'} e^{K(z + iy)} ds, each panel integral exact,
-    /// L (e^{w_b} − e^{w_a})/(w_b − w_a) ([`crate::elementary::exp_mean`]),
-    /// the four end exponentials of a panel and its mirror at once.
+    /// C = Σ_j σ_j ∫_{j ∪ j'} e^{K(z + iy)} ds = 2 Σ_j σ_j v_j with the
+    /// panel moments v_j of [`wave_moments`] (the mirror's integral is the
+    /// conjugate of the panel's).
     pub fn far_field(&self, mesh: &SectionMesh) -> Complex64 {
         let Some(k) = self.wavenumber else {
             return Complex64::new(0.0, 0.0);
         };
-        let mut far = Complex64::new(0.0, 0.0);
-        for (s, panel) in self.sources.iter().zip(mesh.body.iter().chain(&mesh.lid)) {
-            let mirror = panel.mirrored_in_centreplane();
-            let ends = [panel.a, panel.b, mirror.a, mirror.b];
-            let (re, im) = exp4_parts(ends.map(|q| k * q[1]), ends.map(|q| k * q[0]));
-            let e = |l: usize| Complex64::new(re[l], im[l]);
+        let panels: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
+        let moments = wave_moments(k, &panels[..self.sources.len()]);
+        2.0 * self
+            .sources
+            .iter()
+            .zip(&moments)
+            .map(|(s, v)| s * v)
+            .sum::<Complex64>()
+    }
+}
+
+/// v_j = ∫_j e^{Kz} cos(Ky) ds of every source panel (equal for its
+/// mirror), exact: Re of L (e^{w_b} − e^{w_a})/(w_b − w_a) with
+/// w = K(z + iy) ([`crate::elementary::exp_mean`]). The columns of the
+/// rank-one imaginary part of the influence matrix (module doc) and the
+/// far-field amplitude.
+pub fn wave_moments(k: f64, sources: &[&Panel]) -> Vec<f64> {
+    sources
+        .iter()
+        .map(|panel| {
             let w = |q: [f64; 2]| Complex64::new(k * q[1], k * q[0]);
-            let integral = |a: usize, b: usize| {
-                let length = (ends[b][0] - ends[a][0]).hypot(ends[b][1] - ends[a][1]);
-                length * exp_mean(w(ends[b]) - w(ends[a]), e(a), e(b))
-            };
-            far += s * (integral(0, 1) + integral(2, 3));
-        }
-        far
+            let (wa, wb) = (w(panel.a), w(panel.b));
+            (panel.length() * exp_mean(wb - wa, wa.exp(), wb.exp())).re
+        })
+        .collect()
+}
+
+/// c_i of the rank-one imaginary part c vᵀ of the influence matrix at
+/// collocation point `p`: with Im ∫_{j ∪ j'} G ds = 4π e^{Kz} cos(Ky) v_j
+/// (module doc), c_i = ∂/∂n of 4π e^{Kz} cos(Ky) on the body (unit
+/// `normal` into the fluid), ∂/∂z on the lid (`normal` None, z = 0).
+fn wave_row_factor(k: f64, p: [f64; 2], normal: Option<[f64; 2]>) -> f64 {
+    let four_pi_k = 4.0 * std::f64::consts::PI * k;
+    let (sin, cos) = (k * p[0]).sin_cos();
+    match normal {
+        Some([n_y, n_z]) => four_pi_k * (k * p[1]).exp() * (n_z * cos - n_y * sin),
+        None => four_pi_k * cos,
     }
 }
 
@@ -344,5 +393,54 @@ impl RankineInfluence {
             }
         }
         RankineInfluence { entries }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sections::geometry::SectionShape;
+    use crate::sections::influence::Influence;
+    use crate::sections::lewis::LewisForm;
+
+    /// The imaginary part of every influence entry is c_i v_j (the
+    /// rank-one structure the solve relies on): Lewis form B/T 3.5,
+    /// σ 0.95, body and lid rows, K B/2 from 0.05 to 12, against the
+    /// general closed-form rows of [`super::super::influence`]; 1e-12 of
+    /// the row's largest entry (rounding of the end differences).
+    #[test]
+    fn imaginary_part_of_the_influence_matrix_is_rank_one() {
+        let form = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
+        let mesh = SectionShape::new(form.contour(32)).mesh(24, 8);
+        let sources: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
+        let nb = mesh.body.len();
+        for kb2 in [0.05, 1.0, 2.2, 6.0, 12.0] {
+            let k = kb2 / 1.75;
+            let v = wave_moments(k, &sources);
+            for (i, c) in sources.iter().enumerate() {
+                let (p, normal) = (c.midpoint(), c.normal());
+                let on_body = i < nb;
+                let row = influence_row(Some(k), p, &sources, Some(i), None);
+                let entry = |inf: &Influence| {
+                    if on_body {
+                        inf.d_dy * normal[0] + inf.d_dz * normal[1]
+                    } else {
+                        inf.d_dz
+                    }
+                };
+                let scale = row.iter().map(|inf| entry(inf).norm()).fold(0.0, f64::max);
+                let factor = wave_row_factor(k, p, on_body.then_some(normal));
+                let potential = 4.0 * std::f64::consts::PI * (k * p[1]).exp() * (k * p[0]).cos();
+                for (j, inf) in row.iter().enumerate() {
+                    let gap = (entry(inf).im - factor * v[j]).abs();
+                    assert!(
+                        gap < 1e-12 * scale,
+                        "KB/2 {kb2}, row {i}, column {j}: {gap}"
+                    );
+                    let gap = (inf.value.im - potential * v[j]).abs();
+                    assert!(gap < 1e-12 * scale.max(1.0), "value {i} {j}: {gap}");
+                }
+            }
+        }
     }
 }
