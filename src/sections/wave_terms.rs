@@ -90,7 +90,7 @@ impl WaveTerms {
 
     /// The terms at every point of `z`, written into `out` (of the same
     /// length). Runs of eight grid points (the common case) go straight to
-    /// [`WaveTerms::on_grid8_into`]; the points of other runs are sorted by
+    /// two interleaved series; the points of other runs are sorted by
     /// region as they come, the grid ones again evaluated eight at a time,
     /// the near-zero ones four at a time, so that a few near-zero points
     /// do not send whole groups of eight to slower paths (3 % of a section
