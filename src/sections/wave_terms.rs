@@ -125,20 +125,18 @@ impl WaveTerms {
         near: &mut Pending<4>,
         out: &mut [WaveTerms],
     ) {
-        {
-            match Region::of(z) {
-                Region::Grid => {
-                    if grid.push(i, z) {
-                        grid.flush_grid(out);
-                    }
+        match Region::of(z) {
+            Region::Grid => {
+                if grid.push(i, z) {
+                    grid.flush_grid(out);
                 }
-                Region::Near => {
-                    if near.push(i, z) {
-                        near.flush_near(out);
-                    }
-                }
-                Region::Other => out[i] = Self::other(z),
             }
+            Region::Near => {
+                if near.push(i, z) {
+                    near.flush_near(out);
+                }
+            }
+            Region::Other => out[i] = Self::other(z),
         }
     }
 
