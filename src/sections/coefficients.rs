@@ -29,7 +29,8 @@ pub struct SectionSolver {
     /// the half girth; raises `panels` at high frequency.
     pub panels_per_wavelength: f64,
     /// Lid panel length as a multiple of the body panel length (on both
-    /// meshes: the fine mesh halves both), ≥ 1. The lid only has to make
+    /// meshes: the fine mesh halves both), > 0; the lid count is capped at
+    /// [`MAX_PANELS`]. The lid only has to make
     /// the discrete system regular; its sources carry no exterior flow in
     /// the exact solution, so it may be coarser than the body.
     pub lid_panel_length: f64,
@@ -80,7 +81,7 @@ impl SectionSolver {
             Frequency::Finite(_) if self.irregular_frequency_removal => {
                 let body = self.coarse_panels(shape, frequency, gravity) as f64;
                 let per_side = 0.5 * shape.beam() / (shape.half_girth() * self.lid_panel_length);
-                ((body * per_side).round() as usize).max(2)
+                ((body * per_side).round().min(MAX_PANELS as f64) as usize).max(2)
             }
             _ => 0,
         }

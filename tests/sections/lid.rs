@@ -69,3 +69,22 @@ fn default_lid_is_as_good_as_one_of_body_sized_panels() {
         );
     }
 }
+
+/// A degenerate lid length (0 or NaN) gives a bounded lid, not an
+/// exhausted memory.
+#[test]
+fn lid_count_is_bounded() {
+    let shape = rectangle(3.5, 1.0);
+    let f = Frequency::Finite(1.0);
+    for length in [0.0, f64::NAN, 1e-9] {
+        let s = SectionSolver {
+            lid_panel_length: length,
+            ..SectionSolver::default()
+        };
+        let n = s.coarse_lid_panels(&shape, f, G);
+        assert!(
+            (2..=springing::sections::coefficients::MAX_PANELS).contains(&n),
+            "{length}: {n}"
+        );
+    }
+}
