@@ -6,7 +6,7 @@
 //! nalgebra's unblocked LU.)
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::linalg::lu::partial_pivoting::{factor, reconstruct, solve};
 use faer::perm::PermRef;
 use faer::traits::ComplexField;
 use faer::{Conj, Mat, Par};
@@ -87,6 +87,23 @@ impl<T: Scalar> DenseLu<T> {
         }
     }
 
+    /// A = P⁻¹ L U again from the factors (faer's `reconstruct`).
+    pub fn reconstruct(&self) -> Mat<T> {
+        let n = self.factors.nrows();
+        let mut out = Mat::<T>::zeros(n, n);
+        let mut buffer =
+            MemBuffer::new(reconstruct::reconstruct_scratch::<usize, T>(n, n, Par::Seq));
+        reconstruct::reconstruct(
+            out.as_mut(),
+            self.factors.as_ref(),
+            self.factors.as_ref(),
+            PermRef::new_checked(&self.forward, &self.inverse, n),
+            Par::Seq,
+            MemStack::new(&mut buffer),
+        );
+        out
+    }
+
     /// Solves A X = `rhs` for every column of `rhs` in place.
     pub fn solve_columns(&self, rhs: &mut Mat<T>) {
         let n = self.factors.nrows();
@@ -153,7 +170,7 @@ impl RankOneImaginaryLu {
     pub fn new(real: Mat<f64>, c: &[f64], v: &[f64]) -> RankOneImaginaryLu {
         let n = real.nrows();
         assert!(c.len() == n && v.len() == n, "rank-one factor lengths");
-        let lu = RealLu::new(real.clone());
+        let lu = RealLu::new(real);
         if lu.pivot_ratio() >= RANK_ONE_PIVOT_RATIO {
             let mut y = Mat::<f64>::from_fn(n, 1, |i, _| c[i]);
             lu.solve_columns(&mut y);
@@ -163,6 +180,8 @@ impl RankOneImaginaryLu {
                 v: v.to_vec(),
             };
         }
+        // Rare: A_R from its factors rather than a copy kept on every solve.
+        let real = lu.reconstruct();
         RankOneImaginaryLu::Complex(ComplexLu::new(Mat::from_fn(n, n, |i, j| {
             Complex64::new(real[(i, j)], c[i] * v[j])
         })))

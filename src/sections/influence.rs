@@ -103,32 +103,16 @@ pub fn influence_row(
     own: Option<usize>,
     logs: Option<&[[f64; 3]]>,
 ) -> Vec<Influence> {
-    influence_row_of(k, p, &SourceSet::new(sources), own, logs)
-}
-
-/// [`influence_row`] with the sources already prepared (once per mesh).
-pub fn influence_row_of(
-    k: Option<f64>,
-    p: [f64; 2],
-    sources: &SourceSet,
-    own: Option<usize>,
-    logs: Option<&[[f64; 3]]>,
-) -> Vec<Influence> {
     let mut row = Vec::with_capacity(sources.len());
-    influence_row_into(
-        k,
-        p,
-        sources,
-        own,
-        logs,
-        &mut RowScratch::default(),
-        &mut row,
-    );
+    let sources = SourceSet::new(sources);
+    let scratch = &mut RowScratch::default();
+    influence_row_into(k, p, &sources, own, logs, scratch, &mut row);
     row
 }
 
-/// [`influence_row_of`] appended to `row`, with the working storage of
-/// `scratch` (reused from row to row of a matrix: no allocation per row).
+/// [`influence_row`] with the sources already prepared (once per mesh),
+/// appended to `row`, with the working storage of `scratch` (reused from
+/// row to row of a matrix: no allocation per row).
 pub fn influence_row_into(
     k: Option<f64>,
     p: [f64; 2],
@@ -296,21 +280,12 @@ pub fn logarithmic_row(
     sources: &[&Panel],
     own: Option<usize>,
 ) -> Vec<[f64; 3]> {
-    logarithmic_row_of(finite, p, &SourceSet::new(sources), own)
-}
-
-/// [`logarithmic_row`] with the sources already prepared.
-pub fn logarithmic_row_of(
-    finite: bool,
-    p: [f64; 2],
-    sources: &SourceSet,
-    own: Option<usize>,
-) -> Vec<[f64; 3]> {
     let mut row = Vec::with_capacity(sources.len());
+    let sources = SourceSet::new(sources);
     logarithmic_row_into(
         finite,
         p,
-        sources,
+        &sources,
         own,
         &mut LogScratch::default(),
         &mut row,
@@ -325,8 +300,8 @@ pub struct LogScratch {
     logs: Vec<f64>,
 }
 
-/// [`logarithmic_row_of`] appended to `row`, with the working storage of
-/// `scratch`: the squared distances from `p` to every distinct end, its
+/// [`logarithmic_row`] with the sources already prepared, appended to
+/// `row`, with the working storage of `scratch`: the squared distances from `p` to every distinct end, its
 /// free-surface image, its mirror and the mirror's image, and their
 /// logarithms four at a time ([`ln_all`], halved); then, per panel, its
 /// four parts as four lanes: the local coordinates ξ, η of `p` from the
@@ -402,18 +377,14 @@ pub fn logarithmic_row_into(
 /// distinct panel ends (consecutive panels share one) and of their mirror
 /// images are evaluated first ([`WaveTerms::all_into`]).
 pub fn wave_row(k: f64, p: [f64; 2], sources: &[&Panel]) -> Vec<Influence> {
-    wave_row_of(k, p, &SourceSet::new(sources))
-}
-
-/// [`wave_row`] with the sources already prepared.
-pub fn wave_row_of(k: f64, p: [f64; 2], sources: &SourceSet) -> Vec<Influence> {
     let mut row = Vec::with_capacity(sources.len());
-    wave_row_into(k, p, sources, &mut RowScratch::default(), &mut row);
+    let sources = SourceSet::new(sources);
+    wave_row_into(k, p, &sources, &mut RowScratch::default(), &mut row);
     row
 }
 
-/// [`wave_row_of`] appended to `row`, with the working storage of
-/// `scratch`.
+/// [`wave_row`] with the sources already prepared, appended to `row`,
+/// with the working storage of `scratch`.
 pub fn wave_row_into(
     k: f64,
     p: [f64; 2],

@@ -17,7 +17,7 @@
 //! shift in y). The 3n − 1 integrals W(m) form one chain of panels seen
 //! from y = h/2 and share its 3n vertex evaluations, against 2n(n + 1)
 //! evaluations for the n lid rows of the general influence rows
-//! ([`super::influence::wave_row_of`]); the lid–lid block is about a sixth
+//! ([`super::influence::wave_row_into`]); the lid–lid block is about a sixth
 //! of the wave evaluations of a section solve.
 
 use super::influence::{wave_argument, wave_half, wave_terms_of, Half, Influence};

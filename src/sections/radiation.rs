@@ -131,7 +131,7 @@ impl HeaveRadiation {
         let (damping, wave_amplitude_ratio) = match (frequency, k) {
             (Frequency::Finite(omega), Some(k)) => (
                 -omega * coefficient.im,
-                k * 2.0 * std::f64::consts::PI * solution.far_field(mesh).norm(),
+                k * 2.0 * std::f64::consts::PI * solution.far_field().norm(),
             ),
             _ => (0.0, 0.0),
         };
@@ -156,6 +156,8 @@ pub struct SymmetricSolution {
     pub sources: Vec<Complex64>,
     /// φ at the body collocation points.
     pub potential: Vec<Complex64>,
+    /// The panel moments v_j of [`wave_moments`] (zero at ω = ∞).
+    wave_moments: Vec<f64>,
 }
 
 impl SymmetricSolution {
@@ -269,23 +271,19 @@ impl SymmetricSolution {
             wavenumber: k,
             sources: sigma,
             potential: phi,
+            wave_moments: column_factors,
         })
     }
 
     /// C of the far field φ → 2πi e^{Kz} e^{−iK|y|} C (finite frequency):
     /// C = Σ_j σ_j ∫_{j ∪ j'} e^{K(z + iy)} ds = 2 Σ_j σ_j v_j with the
     /// panel moments v_j of [`wave_moments`] (the mirror's integral is the
-    /// conjugate of the panel's).
-    pub fn far_field(&self, mesh: &SectionMesh) -> Complex64 {
-        let Some(k) = self.wavenumber else {
-            return Complex64::new(0.0, 0.0);
-        };
-        let panels: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
-        let moments = wave_moments(k, &panels[..self.sources.len()]);
+    /// conjugate of the panel's); zero at ω = ∞.
+    pub fn far_field(&self) -> Complex64 {
         2.0 * self
             .sources
             .iter()
-            .zip(&moments)
+            .zip(&self.wave_moments)
             .map(|(s, v)| s * v)
             .sum::<Complex64>()
     }
