@@ -231,10 +231,10 @@ impl SymmetricSolution {
                     if let Some(logs) = logs {
                         add_logarithmic(&mut row, logs);
                     } else if let Some(log_block) = &log_block {
+                        // The body sources' part is zero ([`lid_logarithmic_row`]).
                         log_row.clear();
-                        let log = &mut scratch.log;
-                        lid_logarithmic_row(p, body, log_block, i - nb, log, &mut log_row);
-                        add_logarithmic(&mut row, &log_row);
+                        log_block.extend_row(i - nb, &mut log_row);
+                        add_logarithmic(&mut row[nb..], &log_row);
                     }
                 }
                 _ => influence_row_into(k, p, &source_set, Some(i), logs, &mut scratch, &mut row),
@@ -343,17 +343,22 @@ impl HeaveRadiation {
 }
 
 /// The logarithmic row (finite frequency) of the midpoint `p` of lid panel
-/// `i`: the body sources by the general row, the lid sources by the
-/// lid–lid block; appended to `row`.
-fn lid_logarithmic_row(
-    p: [f64; 2],
-    body: &SourceSet,
-    block: &LidLogBlock,
-    i: usize,
-    scratch: &mut LogScratch,
-    row: &mut Vec<[f64; 3]>,
-) {
-    logarithmic_row_into(true, p, body, None, scratch, row);
+/// `i`, appended to `row`: the lid sources by the lid–lid block; the body
+/// sources contribute nothing the lid equation uses. The lid equation
+/// takes ∂/∂z only, and on z = 0 the distances to a source point and to
+/// its free-surface image are equal, r = r₂, so
+///
+/// ```text
+/// ∂/∂z (ln r + ln r₂) = (z − z_Q)/r² + (z + z_Q)/r₂² = 0   at z = 0
+/// ```
+///
+/// for every source point off the lid: the body sources' ∂/∂z is exactly
+/// zero and is stored as such, with their value and ∂/∂y (not used by
+/// the lid rows, not computed) also set to zero. A unit test checks the
+/// zero against the general closed-form row. Skipping them saves a
+/// quarter of a mesh's logarithmic influences.
+fn lid_logarithmic_row(nb: usize, block: &LidLogBlock, i: usize, row: &mut Vec<[f64; 3]>) {
+    row.extend(std::iter::repeat_n([0.0; 3], nb));
     block.extend_row(i, row);
 }
 
@@ -364,7 +369,9 @@ fn lid_logarithmic_row(
 /// (a quarter to a third of a solve).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RankineInfluence {
-    /// Row-major (collocation i, source j): value, ∂/∂y, ∂/∂z.
+    /// Row-major (collocation i, source j): value, ∂/∂y, ∂/∂z (on a lid
+    /// row of equal lid panels, zero for the body sources:
+    /// [`lid_logarithmic_row`]).
     entries: Vec<[f64; 3]>,
 }
 
@@ -374,16 +381,13 @@ impl RankineInfluence {
         let sources: Vec<&Panel> = mesh.body.iter().chain(mesh.lid.iter()).collect();
         let source_set = SourceSet::new(&sources);
         let nb = mesh.body.len();
-        let body_set = SourceSet::new(&sources[..nb]);
         let mut entries = Vec::with_capacity(sources.len() * sources.len());
         let mut scratch = LogScratch::default();
         let block = LidLogBlock::new(&mesh.lid);
         for (i, c) in sources.iter().enumerate() {
             let p = c.midpoint();
             match &block {
-                Some(block) if i >= nb => {
-                    lid_logarithmic_row(p, &body_set, block, i - nb, &mut scratch, &mut entries)
-                }
+                Some(block) if i >= nb => lid_logarithmic_row(nb, block, i - nb, &mut entries),
                 // Body rows, and every row of a lid of unequal panels.
                 _ => {
                     logarithmic_row_into(true, p, &source_set, Some(i), &mut scratch, &mut entries)
@@ -400,6 +404,28 @@ mod tests {
     use crate::sections::geometry::SectionShape;
     use crate::sections::influence::Influence;
     use crate::sections::lewis::LewisForm;
+
+    /// The body sources' logarithmic ∂/∂z vanishes at every lid
+    /// collocation point ([`lid_logarithmic_row`] stores it as zero):
+    /// against the general closed-form row, to 1e-13 (∂/∂z of ∫ ln r ds is
+    /// dimensionless, a subtended angle plus a log-ratio: its terms are of
+    /// order one, so this is their rounding), while the same row's ∂/∂y
+    /// does not vanish.
+    #[test]
+    fn body_logarithms_have_no_vertical_derivative_on_the_lid() {
+        let form = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
+        let mesh = SectionShape::new(form.contour(32)).mesh(24, 8);
+        let body: Vec<&Panel> = mesh.body.iter().collect();
+        for lid in &mesh.lid {
+            let row =
+                crate::sections::influence::logarithmic_row(true, lid.midpoint(), &body, None);
+            let d_dy = row.iter().map(|e| e[1].abs()).fold(0.0, f64::max);
+            assert!(d_dy > 1e-3, "{d_dy}");
+            for e in &row {
+                assert!(e[2].abs() < 1e-13, "{}", e[2]);
+            }
+        }
+    }
 
     /// The imaginary part of every influence entry is c_i v_j (the
     /// rank-one structure the solve relies on): Lewis form B/T 3.5,

@@ -6,6 +6,13 @@
 //! stands in for the tables of Ursell/Porter it reproduces. Tolerances are
 //! the issue's: 1 % for a; 1 % for b measured against |ωa − ib| (b itself
 //! vanishes at high frequency) — and 2 % for the semicircle's b.
+//!
+//! Each form is checked twice: as a polygon of [`DEFAULT_CHORDS`] chords,
+//! which the default solver meshes with exactly its default panel count
+//! (16 coarse, 32 fine panels: the acceptance case; the error is then
+//! mostly the polygon's departure from the curve), and as a 64-chord
+//! polygon (64/128 panels, since every chord end is a panel end), which
+//! shows that error falling.
 
 use super::support::*;
 use springing::sections::coefficients::SectionSolver;
@@ -27,9 +34,17 @@ fn multipole_solution_is_converged() {
     }
 }
 
-fn compare(beam: f64, sigma: f64, range: &[f64]) -> (f64, f64) {
-    let (form, shape) = lewis(beam, 1.0, sigma);
+fn compare(beam: f64, sigma: f64, range: &[f64], chords: usize) -> (f64, f64) {
+    let (form, shape) = lewis_chords(beam, 1.0, sigma, chords);
     let solver = SectionSolver::default();
+    if chords == DEFAULT_CHORDS {
+        let f = Frequency::Finite(omega_for(range[0], beam));
+        assert_eq!(2 * solver.coarse_panels(&shape, f, G), solver.panels);
+        assert_eq!(
+            shape.mesh(solver.panels / 2, 0).body.len(),
+            solver.panels / 2
+        );
+    }
     let mut worst = (0.0_f64, 0.0_f64);
     for &nd in range {
         let omega = omega_for(nd, beam);
@@ -52,9 +67,11 @@ fn semicircle_close_fit_against_multipoles() {
     let range: Vec<f64> = (0..=12)
         .map(|i| 0.05 * 60f64.powf(i as f64 / 12.0))
         .collect();
-    let (ea, eb) = compare(2.0, std::f64::consts::FRAC_PI_4, &range);
-    eprintln!("semicircle: worst a {ea:.2e}, worst b {eb:.2e}");
-    assert!(ea < 1e-2 && eb < 2e-2);
+    for chords in [DEFAULT_CHORDS, 64] {
+        let (ea, eb) = compare(2.0, std::f64::consts::FRAC_PI_4, &range, chords);
+        eprintln!("semicircle, {chords} chords: worst a {ea:.2e}, worst b {eb:.2e}");
+        assert!(ea < 1e-2 && eb < 2e-2);
+    }
 }
 
 /// Three Lewis forms, including a full box-like one (σ = 0.95, B/T = 3.5,
@@ -66,9 +83,13 @@ fn lewis_forms_close_fit_against_multipoles() {
         .map(|i| 0.02 * 600f64.powf(i as f64 / 24.0))
         .collect();
     for (beam, sigma) in [(2.0, 0.9), (2.5, 0.6), (3.5, 0.95)] {
-        let (ea, eb) = compare(beam, sigma, &range);
-        eprintln!("Lewis B/T {beam} sigma {sigma}: worst a {ea:.2e}, worst b {eb:.2e}");
-        assert!(ea < 1e-2 && eb < 1e-2, "B/T {beam}");
+        for chords in [DEFAULT_CHORDS, 64] {
+            let (ea, eb) = compare(beam, sigma, &range, chords);
+            eprintln!(
+                "Lewis B/T {beam} sigma {sigma}, {chords} chords: worst a {ea:.2e}, worst b {eb:.2e}"
+            );
+            assert!(ea < 1e-2 && eb < 1e-2, "B/T {beam}, {chords} chords");
+        }
     }
 }
 

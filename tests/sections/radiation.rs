@@ -71,18 +71,26 @@ fn damping_vanishes_at_both_ends_of_the_frequency_range() {
 }
 
 /// a(∞) of the semicircle is ρπR²/2 exactly; the rigid-lid solve with the
-/// default (extrapolated) settings must hit it within 0.5 % (acceptance);
-/// measured ≈ 3e-4.
+/// default (extrapolated) settings must hit it within 0.5 % (acceptance),
+/// at the default panel count (a 16-chord polygon, meshed with exactly the
+/// default 16 + 32 panels; its area falls short of the circle's by
+/// 0.64 %) and on a 64-chord one. Measured a(∞)/(ρπR²/2) = 0.99818 and
+/// 0.99989.
 #[test]
 fn infinite_frequency_added_mass_of_the_semicircle() {
-    let (_, shape) = semicircle();
-    let a = SectionSolver::default()
-        .heave(&shape, Frequency::Infinite, G, RHO)
-        .expect("solves")
-        .added_mass;
     let exact = RHO * std::f64::consts::FRAC_PI_2;
-    eprintln!("semicircle a(inf) / (rho pi R^2/2) = {:.6}", a / exact);
-    assert!((a / exact - 1.0).abs() < 5e-3);
+    for chords in [DEFAULT_CHORDS, 64] {
+        let shape = lewis_chords(2.0, 1.0, std::f64::consts::FRAC_PI_4, chords).1;
+        let a = SectionSolver::default()
+            .heave(&shape, Frequency::Infinite, G, RHO)
+            .expect("solves")
+            .added_mass;
+        eprintln!(
+            "semicircle, {chords} chords: a(inf) / (rho pi R^2/2) = {:.6}",
+            a / exact
+        );
+        assert!((a / exact - 1.0).abs() < 5e-3, "{chords} chords");
+    }
 }
 
 /// a(ω) tends to the rigid-lid a(∞) as ω grows (THEORY.md §4 limit), with

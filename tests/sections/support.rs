@@ -13,8 +13,21 @@ pub fn semicircle() -> (LewisForm, SectionShape) {
 
 /// Lewis form with its 64-vertex polyline.
 pub fn lewis(beam: f64, draft: f64, sigma: f64) -> (LewisForm, SectionShape) {
+    lewis_chords(beam, draft, sigma, 64)
+}
+
+/// Chords of the half contour that the default solver meshes with exactly
+/// its default panel count: every chord end is a panel end, so a polyline
+/// of more chords than half the default fine panels is meshed finer than
+/// the default ([`SectionSolver::panels`] / 2 = 16 coarse, 32 fine).
+///
+/// [`SectionSolver::panels`]: springing::sections::coefficients::SectionSolver::panels
+pub const DEFAULT_CHORDS: usize = 16;
+
+/// Lewis form with its polyline of `chords` chords.
+pub fn lewis_chords(beam: f64, draft: f64, sigma: f64, chords: usize) -> (LewisForm, SectionShape) {
     let f = LewisForm::fit(beam, draft, sigma).expect("valid Lewis form");
-    (f, SectionShape::new(f.contour(64)))
+    (f, SectionShape::new(f.contour(chords)))
 }
 
 /// Rectangle of beam B and draft T.
