@@ -34,6 +34,9 @@ pub struct SectionSolver {
     /// the discrete system regular; its sources carry no exterior flow in
     /// the exact solution, so it may be coarser than the body.
     pub lid_panel_length: f64,
+    /// Grading p ≥ 1 of the body panels towards the waterline
+    /// ([`SectionShape::mesh_graded`]; 1: panels of equal length).
+    pub waterline_grading: f64,
 }
 
 impl Default for SectionSolver {
@@ -44,6 +47,7 @@ impl Default for SectionSolver {
             extrapolate: true,
             panels_per_wavelength: 10.0,
             lid_panel_length: 1.5,
+            waterline_grading: 1.0,
         }
     }
 }
@@ -145,7 +149,7 @@ impl SectionSolver {
             self.coarse_panels(shape, frequency, gravity),
             self.coarse_lid_panels(shape, frequency, gravity),
         );
-        let coarse_mesh = shape.mesh(request.0, request.1);
+        let coarse_mesh = shape.mesh_graded(request.0, request.1, self.waterline_grading);
         let fine_mesh = coarse_mesh.refined();
         let finite = matches!(frequency, Frequency::Finite(_));
         let logs =
