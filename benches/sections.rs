@@ -45,12 +45,7 @@ fn section(c: &mut Criterion) {
         })
     });
     // The dense solve alone, on the fine mesh's 54 unknowns.
-    let mesh = shape
-        .mesh(
-            solver.coarse_panels(&shape, frequency, g),
-            solver.coarse_lid_panels(&shape, frequency, g),
-        )
-        .refined();
+    let mesh = solver.coarse_mesh(&shape, frequency, g).refined();
     let n = mesh.body.len() + mesh.lid.len();
     let matrix = faer::Mat::<Complex64>::from_fn(n, n, |i, j| {
         Complex64::new(

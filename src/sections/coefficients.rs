@@ -7,10 +7,17 @@
 //! the semicircle the error is ≈ 0.33/N in a(∞). With nested meshes of N/2
 //! and N panels, X = 2 X_N − X_{N/2} removes that leading term; the
 //! extrapolated semicircle values agree with the multipole solution to
-//! ≈1e-4 at N = 32 (tests/sections).
+//! ≤ 3.6e-4 on a 64-chord polygon and ≤ 2.5e-3 on a 16-chord one, most of
+//! it the chords' departure from the circle (tests/sections/multipole.rs).
+//!
+//! The body panels are graded towards the waterline
+//! ([`super::spacing`]): the damping and the radiated wave at high
+//! frequency depend on the top 1/K of the section
+//! (tests/sections/high_frequency.rs).
 
 use super::geometry::{SectionMesh, SectionShape};
 use super::radiation::{Frequency, HeaveRadiation, RankineInfluence};
+use super::spacing::WaterlineGrading;
 use crate::error::SectionError;
 
 /// Largest fine-mesh body panel count chosen by the wave-resolution rule.
@@ -34,9 +41,20 @@ pub struct SectionSolver {
     /// the discrete system regular; its sources carry no exterior flow in
     /// the exact solution, so it may be coarser than the body.
     pub lid_panel_length: f64,
-    /// Grading p ≥ 1 of the body panels towards the waterline
-    /// ([`SectionShape::mesh_graded`]; 1: panels of equal length).
-    pub waterline_grading: f64,
+    /// Spacing of the body panels, graded towards the waterline
+    /// ([`super::spacing`]; [`WaterlineGrading::NONE`] for equal panels).
+    /// The requested counts above are those of equal panels; the grading
+    /// adds some where the top of the section needs them.
+    pub waterline_grading: WaterlineGrading,
+    /// K T (K = ω²/g, T the section's draft) from which the body panels are
+    /// graded; below it they are equal, the wave decaying little over the
+    /// draft (ω = ∞ is graded). Equal panels are accurate there (b within
+    /// 3.6e-3 of itself just below K T = 1 on the two sections of
+    /// tests/sections/high_frequency.rs), and the low frequencies are the
+    /// costly ones of a sweep (the near-zero series of e^z E1). The
+    /// coefficients step at the onset by ≤ 1.7e-4 in a and ≤ 5.6e-3 in b
+    /// on four sections (tests/sections/high_frequency.rs).
+    pub grading_onset: f64,
 }
 
 impl Default for SectionSolver {
@@ -47,7 +65,8 @@ impl Default for SectionSolver {
             extrapolate: true,
             panels_per_wavelength: 10.0,
             lid_panel_length: 1.5,
-            waterline_grading: 1.0,
+            waterline_grading: WaterlineGrading::DEFAULT,
+            grading_onset: 1.0,
         }
     }
 }
@@ -71,10 +90,10 @@ impl SectionSolver {
     /// held at a fixed coarse count spoils it, measured on the far-field
     /// Haskind check 0.4 % → 1.8 %). Measured against equal lid and body
     /// panels over ω²B/(2g) ∈ [0.02, 12] (tests/sections/lid.rs): the
-    /// default 1.5 body panel lengths change a and b by ≤ 7.9e-5 of
-    /// |ωa − ib| on three Lewis forms and ≤ 3.1e-4 on two rectangles, and
+    /// default 1.5 body panel lengths change a and b by ≤ 3.3e-5 of
+    /// |ωa − ib| on three Lewis forms and ≤ 3.8e-5 on two rectangles, and
     /// make a solve ≈ 20 % faster (a fifth fewer wave-term evaluations, a
-    /// smaller system); 2.5 lengths would change them by up to 1.9e-3.
+    /// smaller system); 2.5 lengths would change them by up to 2.9e-4.
     pub fn coarse_lid_panels(
         &self,
         shape: &SectionShape,
@@ -107,6 +126,50 @@ impl SectionSolver {
             Frequency::Infinite => 0.0,
         };
         ((self.panels as f64).max(wave).min(MAX_PANELS as f64) as usize / 2).max(1)
+    }
+
+    /// What the mesh pair at `frequency` is built from: the coarse body
+    /// and lid panel counts ([`SectionSolver::coarse_panels`],
+    /// [`SectionSolver::coarse_lid_panels`]) and whether the body panels
+    /// are graded ([`SectionSolver::grading_onset`]).
+    pub fn mesh_request(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+    ) -> MeshRequest {
+        let graded = match frequency {
+            Frequency::Finite(omega) => {
+                omega * omega / gravity * shape.draft() >= self.grading_onset
+            }
+            Frequency::Infinite => true,
+        };
+        MeshRequest {
+            body: self.coarse_panels(shape, frequency, gravity),
+            lid: self.coarse_lid_panels(shape, frequency, gravity),
+            graded: graded && !self.waterline_grading.is_uniform(),
+        }
+    }
+
+    /// The coarse mesh of `request` (the fine one is its
+    /// [`SectionMesh::refined`]).
+    pub fn mesh_of(&self, shape: &SectionShape, request: MeshRequest) -> SectionMesh {
+        let grading = if request.graded {
+            self.waterline_grading
+        } else {
+            WaterlineGrading::NONE
+        };
+        shape.mesh_graded(request.body, request.lid, grading)
+    }
+
+    /// The coarse mesh of the Richardson pair at `frequency`.
+    pub fn coarse_mesh(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        gravity: f64,
+    ) -> SectionMesh {
+        self.mesh_of(shape, self.mesh_request(shape, frequency, gravity))
     }
 
     /// Heave coefficients of `shape` at `frequency`.
@@ -145,11 +208,8 @@ impl SectionSolver {
         density: f64,
         cache: Option<&RankineCache>,
     ) -> Result<SectionSolution, SectionError> {
-        let request = (
-            self.coarse_panels(shape, frequency, gravity),
-            self.coarse_lid_panels(shape, frequency, gravity),
-        );
-        let coarse_mesh = shape.mesh_graded(request.0, request.1, self.waterline_grading);
+        let request = self.mesh_request(shape, frequency, gravity);
+        let coarse_mesh = self.mesh_of(shape, request);
         let fine_mesh = coarse_mesh.refined();
         let finite = matches!(frequency, Frequency::Finite(_));
         let logs =
@@ -185,22 +245,34 @@ impl SectionSolver {
     }
 }
 
-/// What fixes a mesh of a given shape: the requested coarse body and lid
-/// panel counts and whether it is the refined (fine) mesh of the pair.
+/// What a Richardson pair of meshes of one shape is built from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MeshRequest {
+    /// Coarse body panels requested (before any grading adds some).
+    pub body: usize,
+    /// Coarse lid panels.
+    pub lid: usize,
+    /// Body panels graded towards the waterline
+    /// ([`SectionSolver::waterline_grading`]).
+    pub graded: bool,
+}
+
+/// What fixes a mesh of a given shape (and solver): its request and
+/// whether it is the refined (fine) mesh of the pair.
 /// (The panel counts of the built mesh alone are ambiguous: the coarse
 /// mesh of one frequency can have the counts of the refined mesh of
 /// another; tests/sections/hull.rs.)
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MeshKey {
-    /// Requested coarse (body, lid) panel counts.
-    pub request: (usize, usize),
+    /// The request that built the pair.
+    pub request: MeshRequest,
     /// The refined mesh of the pair.
     pub refined: bool,
 }
 
 impl MeshKey {
     /// The fine mesh of `request`.
-    pub fn fine(request: (usize, usize)) -> MeshKey {
+    pub fn fine(request: MeshRequest) -> MeshKey {
         MeshKey {
             request,
             refined: true,
@@ -208,7 +280,7 @@ impl MeshKey {
     }
 
     /// The coarse mesh of `request`.
-    pub fn coarse(request: (usize, usize)) -> MeshKey {
+    pub fn coarse(request: MeshRequest) -> MeshKey {
         MeshKey {
             request,
             refined: false,
@@ -258,9 +330,8 @@ pub struct SectionSolution {
     pub fine: (HeaveRadiation, SectionMesh),
     /// Coarse mesh and its solution (None without extrapolation).
     pub coarse: Option<(HeaveRadiation, SectionMesh)>,
-    /// The requested coarse (body, lid) panel counts that built both
-    /// meshes (see [`MeshKey`]).
-    pub request: (usize, usize),
+    /// The request that built both meshes (see [`MeshKey`]).
+    pub request: MeshRequest,
 }
 
 impl SectionSolution {

@@ -4,6 +4,7 @@
 //! panels for irregular-frequency removal (THEORY.md §4).
 
 use super::panel::Panel;
+use super::spacing::WaterlineGrading;
 
 /// A symmetric section below the waterline, in engine coordinates
 /// (y to port, z up, z = 0 the calm waterline).
@@ -70,33 +71,22 @@ impl SectionShape {
     /// vertex a panel end (each segment gets at least one panel), and
     /// `lid` equal panels on the interior waterline (0 for none).
     pub fn mesh(&self, n: usize, lid: usize) -> SectionMesh {
-        self.mesh_graded(n, lid, 1.0)
+        self.mesh_graded(n, lid, WaterlineGrading::NONE)
     }
 
-    /// Panels graded towards the waterline: about `n` on the body, equal
-    /// steps in u = 1 − (1 − s/S)^{1/p} (s the arc length from the keel, S
-    /// the half girth, p = `grading` ≥ 1; p = 1 is [`SectionShape::mesh`]),
-    /// so that a panel at arc length s is about p (1 − s/S)^{(p−1)/p} S/n
-    /// long and the last one at the waterline S/n^p. Every vertex stays a
-    /// panel end: a segment gets max(1, round(n Δu)) panels, equal in u.
-    /// Why: the radiated wave, and with it the damping and the wave
-    /// excitation, comes from the top 1/K of the section, where the
-    /// potential varies as e^{Kz}; at ω²B/(2g) ≈ 6 equal panels leave
-    /// only a few of them there (tests/sections/high_frequency.rs).
-    pub fn mesh_graded(&self, n: usize, lid: usize, grading: f64) -> SectionMesh {
+    /// The same with the body panels spaced by `grading`
+    /// ([`super::spacing`]): a segment gets max(1, round(ΔN)) panels at
+    /// equal steps of the cumulative count N, so every vertex stays a
+    /// panel end (a polygon of many chords may get more panels than
+    /// requested). [`WaterlineGrading::NONE`] is [`SectionShape::mesh`].
+    pub fn mesh_graded(&self, n: usize, lid: usize, grading: WaterlineGrading) -> SectionMesh {
         let lengths: Vec<f64> = self
             .points
             .windows(2)
             .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
             .collect();
         let total: f64 = lengths.iter().sum();
-        let p = if grading.is_finite() {
-            grading.max(1.0)
-        } else {
-            1.0
-        };
-        let u_of = |s: f64| 1.0 - (1.0 - (s / total).clamp(0.0, 1.0)).powf(1.0 / p);
-        let s_of = |u: f64| total * (1.0 - (1.0 - u).powf(p));
+        let nf = n as f64;
         let mut body = Vec::new();
         let mut s_a = 0.0;
         for (w, &len) in self.points.windows(2).zip(&lengths) {
@@ -104,13 +94,21 @@ impl SectionShape {
                 continue;
             }
             let panel = Panel { a: w[0], b: w[1] };
-            if p == 1.0 {
-                let k = ((n as f64 * len / total).round() as usize).max(1);
+            if grading.is_uniform() {
+                let k = ((nf * len / total).round() as usize).max(1);
                 body.extend(split(panel, k));
             } else {
-                let (u_a, u_b) = (u_of(s_a), u_of(s_a + len));
-                let k = ((n as f64 * (u_b - u_a)).round() as usize).max(1);
-                let at = |j: usize| (s_of(u_a + (u_b - u_a) * j as f64 / k as f64) - s_a) / len;
+                let (c_a, c_b) = (
+                    nf * grading.count(s_a / total),
+                    nf * grading.count((s_a + len) / total),
+                );
+                let k = ((c_b - c_a).round() as usize).max(1);
+                // Where the j-th of the k panels starts, as a fraction of
+                // the segment.
+                let at = |j: usize| {
+                    let c = c_a + (c_b - c_a) * j as f64 / k as f64;
+                    ((total * grading.position(c / nf) - s_a) / len).clamp(0.0, 1.0)
+                };
                 body.extend((0..k).map(|j| Panel {
                     a: if j == 0 { panel.a } else { panel.point(at(j)) },
                     b: if j + 1 == k {

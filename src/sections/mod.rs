@@ -11,6 +11,7 @@
 //! - [`green`]: deep-water 2-D pulsating source and its regular part;
 //! - [`panel`]: straight panels and closed-form log integrals;
 //! - [`influence`]: rows of panel influence coefficients in closed form;
+//! - [`spacing`]: body panel spacing graded towards the waterline;
 //! - [`geometry`]: section shapes, body and lid meshes;
 //! - [`lid_block`]: the lid–lid block of the wave influences in O(n);
 //! - [`radiation`]: close-fit source solver (heave radiation, any
@@ -41,4 +42,5 @@ pub mod multipole;
 pub mod multipole_hull;
 pub mod panel;
 pub mod radiation;
+pub mod spacing;
 pub mod wave_terms;

@@ -3,7 +3,7 @@
 //! tolerance 1 % (acceptance), and the far-field Haskind relation
 //! |f^FK + f^D| = ρ g |A_w| / k for a symmetric section, which ties the
 //! excitation to the independently computed radiated wave (tolerance 1 %
-//! for ω²B/(2g) ≤ 2; measured ≤ 5e-4 there).
+//! for ω²B/(2g) ≤ 2; measured ≤ 1.9e-3 there).
 
 use super::support::*;
 use springing::sections::coefficients::SectionSolver;
@@ -20,23 +20,22 @@ fn direct_diffraction_equals_haskind() {
     for (name, shape, beam) in shapes {
         let mut worst_haskind = 0.0_f64;
         let mut worst_far = 0.0_f64;
+        let mut worst_gap = 0.0_f64;
         for nd in [0.05, 0.3, 1.0, 2.0, 4.0, 6.0] {
             let omega = omega_for(nd, beam);
             let k = omega * omega / G;
             let solver = SectionSolver::default();
-            let coarse = shape.mesh(
-                solver.coarse_panels(&shape, Frequency::Finite(omega), G),
-                solver.coarse_lid_panels(&shape, Frequency::Finite(omega), G),
-            );
+            let coarse = solver.coarse_mesh(&shape, Frequency::Finite(omega), G);
             let fine = coarse.refined();
             let e = beam_sea_heave_excitation(&shape, &fine, omega, G, RHO).expect("solves");
             let total = e.froude_krylov + e.diffraction_direct;
             // Direct against Haskind on one mesh: the two routes differ only
             // by their discretisation.
             // 1 % of |f| where the force is not a cancellation remainder
-            // (|f| ≥ 0.05 ρgB), and 2e-3 ρgB everywhere (measured ≤ 1.05e-3).
+            // (|f| ≥ 0.05 ρgB), and 2e-3 ρgB everywhere (measured ≤ 8.7e-4).
             let gap = (e.diffraction_direct - e.diffraction_haskind).norm();
             let scale = RHO * G * beam;
+            worst_gap = worst_gap.max(gap / scale);
             if total.norm() >= 0.05 * scale {
                 worst_haskind = worst_haskind.max(gap / total.norm());
             }
@@ -60,14 +59,14 @@ fn direct_diffraction_equals_haskind() {
                 worst_far = worst_far.max((total.norm() - far).abs() / total.norm());
             }
         }
-        eprintln!("{name}: direct vs Haskind {worst_haskind:.2e}, far-field Haskind {worst_far:.2e} (relative to |f_total|)");
+        eprintln!("{name}: direct vs Haskind {worst_haskind:.2e}, far-field Haskind {worst_far:.2e} (relative to |f_total|); largest gap {worst_gap:.2e} rho g B");
         assert!(worst_haskind < 1e-2 && worst_far < 1e-2, "{name}");
     }
 }
 
 /// At the worst point (box corner singularity, short waves) the two routes
 /// converge to each other as the mesh is refined (gap falls at least 1.5×
-/// per doubling; measured 53 → 16 → 6.8 → 2.5 N/m from 16 to 128 panels).
+/// per doubling; measured 74.7 → 19.8 → 7.1 → 2.5 N/m from 16 to 128 panels).
 #[test]
 fn direct_and_haskind_converge_to_each_other_with_refinement() {
     let shape = rectangle(4.0, 1.0);

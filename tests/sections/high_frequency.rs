@@ -1,45 +1,51 @@
-//! Damping and radiated wave at high frequency, relative to themselves:
-//! the springing range of a Great Lakes carrier, ω²B/(2g) ≈ 6, where b is
-//! a few thousandths of ω a. The other comparisons (multipole.rs) measure
-//! b against |ωa − ib| as the tables do, which at this frequency
-//! hides errors of several per cent in b itself — and in |A_w|, to which
-//! the wave excitation is tied by the Haskind relation.
+//! Damping and radiated wave at high frequency, relative to themselves.
+//! The springing range of a Great Lakes carrier is ω²B/(2g) ≈ 6–7, where
+//! b is a few thousandths of ω a or less. The comparisons of multipole.rs
+//! measure b against |ωa − ib|, which at those frequencies would hide
+//! errors of tens of per cent in b itself — and in |A_w|, to which the
+//! wave excitation is tied by the Haskind relation.
 //!
-//! The radiated wave comes from the top 1/K of the section (the potential
-//! varies as e^{Kz}), where the body meets the free surface. Measured on
-//! the full Lewis form (B/T 3.5, σ 0.95) as a 64-chord polygon (64 + 128
-//! body panels), against 48 multipoles (converged in b to 4e-5 from 48 to
-//! 64 terms), at ω²B/(2g) = 3 / 6:
+//! The radiated wave is formed in the top 1/K of the section; the default
+//! body panels are graded towards the waterline for it
+//! ([`springing::sections::spacing`]). Checked against the independent
+//! multipole solution (48 terms, b converged to ≤ 1e-5 against 64) on two
+//! sections given as polygons fine enough that the polygon's own
+//! departure from the curve does not dominate:
+//! - the full Lewis form B/T 3.5, σ 0.95, 64 chords;
+//! - the 1000-footer's midship section (B 32 m, T 9.14 m, bilge radius
+//!   1.5 m) through a 16-parameter close-fit conformal map (largest
+//!   distance to the offsets 9 mm), whose own contour, 64 chords, is
+//!   given to the close-fit solver.
 //!
-//! | body panels | b | \|A_w\| |
+//! Measured (b / |A_w|, relative):
+//!
+//! | section, ω²B/(2g) | equal panels | graded (default) |
 //! |---|---|---|
-//! | equal (the default) | 6.9e-3 / 4.5e-2 | 5.0e-3 / 3.5e-2 |
-//! | graded towards the waterline, p = 2 | 1.1e-3 / 1.2e-2 | 1.5e-3 / 1.3e-2 |
+//! | Lewis / midship map, just below the grading onset K T = 1 (1.75) | 1.9e-3 / 3.6e-3 (b) | (equal panels there) |
+//! | Lewis, 3 | 6.9e-3 / 5.0e-3 | 4.7e-4 / 3.1e-4 |
+//! | Lewis, 6 | 4.5e-2 / 3.5e-2 | 1.7e-3 / 5.1e-3 |
+//! | midship map, 3 | 1.5e-2 / 1.1e-2 | 1.4e-3 / 6.0e-4 |
+//! | midship map, 6 | 2.0e-1 / 1.6e-1 | 1.4e-2 / 2.7e-2 |
+//! | midship map, 8 | 1.1 / 0.73 | 0.13 / 0.16 |
 //!
-//! and on the same form as a 16-chord polygon at the default panel count
-//! +18 % / +12 % at 6 with equal panels, +5.2 % / +3.4 % graded (part of
-//! which is the polygon's own departure from the curve). The grading
-//! ([`SectionShape::mesh_graded`]) is an option, not yet the default: on
-//! the benchmark's 16-chord section it adds a quarter of the panels
-//! (every chord stays a panel, the top ones are split), ≈ 1.4× the time.
-//!
-//! [`SectionShape::mesh_graded`]: springing::sections::geometry::SectionShape::mesh_graded
+//! Tolerances: 5e-3 at ω²B/(2g) = 3 (half the 1 %); 4e-2 at 6 —
+//! the 1 % holds there relative to |ωa − ib| (multipole.rs) but
+//! not relative to b itself; at 8 the errors are of order 15 % and not
+//! asserted. On the same midship map as a 16-chord polygon (the default
+//! panel count) the graded errors at 6 are 4.2e-2 / 3.5e-2 against
+//! 0.76 / 0.49 with equal panels, part of it the polygon's geometry.
 
 use super::support::*;
-use springing::sections::coefficients::SectionSolver;
+use springing::sections::coefficients::{SectionCoefficients, SectionSolver};
+use springing::sections::conformal::ConformalMap;
 use springing::sections::geometry::SectionShape;
-use springing::sections::multipole::heave_multipole;
+use springing::sections::multipole::{heave_multipole, MultipoleHeave};
 use springing::sections::radiation::Frequency;
+use springing::sections::spacing::WaterlineGrading;
 
-/// Relative errors of b and |A_w| (from the multipoles' b by the energy
-/// relation) of `solver` on the 64-chord full Lewis form at ω²B/(2g) = `nd`.
-fn errors(solver: &SectionSolver, nd: f64) -> (f64, f64) {
-    let (form, shape) = lewis(3.5, 1.0, 0.95);
-    let omega = omega_for(nd, 3.5);
-    let m = heave_multipole(&form, omega, G, RHO, 48);
-    let c = solver
-        .heave(&shape, Frequency::Finite(omega), G, RHO)
-        .expect("solves");
+/// Relative errors of b and of |A_w| (from the multipoles' b by the
+/// energy relation) of `c` against `m` at `omega`.
+fn errors(c: SectionCoefficients, m: MultipoleHeave, omega: f64) -> (f64, f64) {
     let a_w = (m.damping * omega.powi(3) / (RHO * G * G)).sqrt();
     (
         (c.damping / m.damping - 1.0).abs(),
@@ -47,40 +53,99 @@ fn errors(solver: &SectionSolver, nd: f64) -> (f64, f64) {
     )
 }
 
-/// Grading the body panels towards the waterline (p = 2) brings b and
-/// |A_w| at the springing frequency within 1.5 % (measured 1.2e-2,
-/// 1.3e-2) and at least 2.5× closer than equal panels (measured 3.7×,
-/// 2.7×); at ω²B/(2g) = 3 within 0.3 % (measured 1.1e-3, 1.5e-3).
-/// The equal-panel errors are asserted below 6 % (measured 4.5e-2,
-/// 3.5e-2) so that a change of the default shows here.
+/// The 1000-footer's midship offsets (ships/great-lakes-1000ft.toml),
+/// cut at the 9.14 m draft, in section coordinates.
+fn midship_contour() -> Vec<[f64; 2]> {
+    let draft = 9.14;
+    [
+        [0.0, 0.0],
+        [14.5, 0.0],
+        [14.8882, 0.0511],
+        [15.25, 0.201],
+        [15.5607, 0.4393],
+        [15.799, 0.75],
+        [15.9489, 1.1118],
+        [16.0, 1.5],
+        [16.0, draft],
+    ]
+    .iter()
+    .map(|p| [p[0], p[1] - draft])
+    .collect()
+}
+
+/// A section: name, shape, beam, and its multipole solution at ω.
+type Case = (
+    &'static str,
+    SectionShape,
+    f64,
+    Box<dyn Fn(f64) -> MultipoleHeave>,
+);
+
 #[test]
-fn waterline_grading_resolves_the_radiated_wave() {
-    let equal = SectionSolver::default();
-    let graded = SectionSolver {
-        waterline_grading: 2.0,
+fn graded_panels_resolve_the_radiated_wave() {
+    let (lewis_form, lewis_shape) = lewis(3.5, 1.0, 0.95);
+    let map = ConformalMap::fit(&midship_contour(), 16).expect("a one-to-one map");
+    let (rms, largest) = map.distance_to(&midship_contour(), 200);
+    assert!(largest < 0.01, "map {rms} {largest}");
+    let cases: [Case; 2] = [
+        (
+            "Lewis B/T 3.5 sigma 0.95",
+            lewis_shape,
+            3.5,
+            Box::new(move |w| heave_multipole(&lewis_form, w, G, RHO, 48)),
+        ),
+        (
+            "midship map",
+            map.conformal_shape(64),
+            32.0,
+            Box::new(move |w| heave_multipole(&map, w, G, RHO, 48)),
+        ),
+    ];
+    let graded = SectionSolver::default();
+    let equal = SectionSolver {
+        waterline_grading: WaterlineGrading::NONE,
         ..SectionSolver::default()
     };
-    for nd in [3.0, 6.0] {
-        let (eb, ea) = errors(&equal, nd);
-        let (gb, ga) = errors(&graded, nd);
-        eprintln!(
-            "w^2B/2g = {nd}: equal panels b {eb:.2e} |A_w| {ea:.2e}; graded b {gb:.2e} |A_w| {ga:.2e}"
+    for (name, shape, beam, reference) in &cases {
+        // Just below the grading onset the default panels are equal: they
+        // must still be within the 1 % of b itself.
+        let omega = (0.999 * graded.grading_onset * G / shape.draft()).sqrt();
+        let f = Frequency::Finite(omega);
+        assert!(!graded.mesh_request(shape, f, G).graded);
+        let (eb, ea) = errors(
+            graded.heave(shape, f, G, RHO).expect("solves"),
+            reference(omega),
+            omega,
         );
-        assert!(eb < 6e-2 && ea < 6e-2, "{nd}: {eb} {ea}");
-        let tolerance = if nd < 4.0 { 3e-3 } else { 1.5e-2 };
-        assert!(gb < tolerance && ga < tolerance, "{nd}: {gb} {ga}");
-        assert!(gb < eb / 2.5 && ga < ea / 2.5, "{nd}");
+        eprintln!("{name}, just below the grading onset: b {eb:.2e} |A_w| {ea:.2e}");
+        assert!(eb < 1e-2 && ea < 1e-2, "{name}: {eb} {ea}");
+        for (nd, tolerance) in [(3.0, 5e-3), (6.0, 4e-2)] {
+            let omega = omega_for(nd, *beam);
+            let m = reference(omega);
+            let f = Frequency::Finite(omega);
+            let solve = |s: &SectionSolver| s.heave(shape, f, G, RHO).expect("solves");
+            let (gb, ga) = errors(solve(&graded), m, omega);
+            let (eb, ea) = errors(solve(&equal), m, omega);
+            eprintln!(
+                "{name}, w^2B/2g = {nd}: graded b {gb:.2e} |A_w| {ga:.2e}; equal panels b {eb:.2e} |A_w| {ea:.2e}"
+            );
+            assert!(gb < tolerance && ga < tolerance, "{name} {nd}: {gb} {ga}");
+            assert!(gb < eb && ga < ea, "{name} {nd}");
+        }
     }
 }
 
 /// The graded mesh keeps every vertex as a panel end, equals the equal
-/// mesh for p = 1, and on one straight segment has panels shrinking
-/// towards the waterline with the last one S/n^p long.
+/// mesh with [`WaterlineGrading::NONE`], and on one straight segment has
+/// panels shrinking towards the waterline, the last one S/n^p long.
 #[test]
 fn graded_mesh_geometry() {
     let shape = rectangle(2.0, 1.0);
-    assert_eq!(shape.mesh_graded(16, 4, 1.0), shape.mesh(16, 4));
-    let mesh = shape.mesh_graded(16, 4, 2.0);
+    assert_eq!(
+        shape.mesh_graded(16, 4, WaterlineGrading::NONE),
+        shape.mesh(16, 4)
+    );
+    let mesh = shape.mesh_graded(16, 4, WaterlineGrading::DEFAULT);
     let ends: Vec<[f64; 2]> = mesh.body.iter().map(|p| p.b).collect();
     for vertex in &shape.points()[1..] {
         assert!(ends.contains(vertex), "{vertex:?}");
@@ -88,14 +153,64 @@ fn graded_mesh_geometry() {
     for w in mesh.body.windows(2) {
         assert_eq!(w[0].b, w[1].a);
     }
-    let wall = SectionShape::new(vec![[0.0, -1.0], [0.0, -1.0 + 1e-12], [1.0, 0.0]]);
-    let s = std::f64::consts::SQRT_2;
-    let m = wall.mesh_graded(10, 0, 2.0);
+    // One segment from the keel to the waterline, √2 long.
+    let wall = SectionShape::new(vec![[0.0, -1.0], [1.0, 0.0]]);
+    let m = wall.mesh_graded(10, 0, WaterlineGrading::DEFAULT);
     let lengths: Vec<f64> = m.body.iter().map(|p| p.length()).collect();
-    assert!(
-        lengths.windows(2).skip(1).all(|w| w[1] < w[0]),
-        "{lengths:?}"
-    );
+    let graded = lengths
+        .windows(2)
+        .skip_while(|w| w[1] >= w[0] * (1.0 - 1e-9));
+    assert!(graded.clone().count() > 3, "{lengths:?}");
+    assert!(graded.clone().all(|w| w[1] < w[0]), "{lengths:?}");
+    // k panels at equal steps N(1)/k of the count: the last one is
+    // S (N(1)/k)^p long (module doc of spacing).
+    let grading = WaterlineGrading::DEFAULT;
+    let k = lengths.len() as f64;
+    assert_eq!(k, (10.0 * grading.count(1.0)).round());
     let last = *lengths.last().expect("panels");
-    assert!((last / (s / 100.0) - 1.0).abs() < 1e-6, "{last}");
+    let expected = std::f64::consts::SQRT_2 * (10.0 * grading.count(1.0) / k / 10.0).powi(3);
+    assert!((last / expected - 1.0).abs() < 1e-6, "{last} vs {expected}");
+}
+
+/// The grading starts at K T = [`SectionSolver::grading_onset`]; the
+/// coefficients step there by the difference between the two meshes'
+/// discretisation errors. Measured on four sections (relative to a and
+/// to b; b is still a tenth of ω a there, so the step is not hidden by
+/// normalisation): a ≤ 1.7e-4, b ≤ 5.6e-3 (the 16-chord Lewis form and
+/// the rectangle); tolerance 2e-3 in a and 1e-2 in b, a fifth and the
+/// whole of the 1 %.
+///
+/// [`SectionSolver::grading_onset`]: springing::sections::coefficients::SectionSolver::grading_onset
+#[test]
+fn step_at_the_grading_onset_is_small() {
+    let solver = SectionSolver::default();
+    let map = ConformalMap::fit(&midship_contour(), 16).expect("a one-to-one map");
+    let shapes = [
+        (
+            "Lewis B/T 3.5 sigma 0.95, 64 chords",
+            lewis(3.5, 1.0, 0.95).1,
+        ),
+        (
+            "Lewis B/T 3.5 sigma 0.95, 16 chords",
+            lewis_chords(3.5, 1.0, 0.95, DEFAULT_CHORDS).1,
+        ),
+        ("midship map, 64 chords", map.conformal_shape(64)),
+        ("rectangle B/T 2", rectangle(2.0, 1.0)),
+    ];
+    for (name, shape) in shapes {
+        let omega = (solver.grading_onset * G / shape.draft()).sqrt();
+        let [below, above] = [1.0 - 1e-9, 1.0 + 1e-9].map(|f| {
+            let frequency = Frequency::Finite(omega * f);
+            assert_eq!(
+                solver.mesh_request(&shape, frequency, G).graded,
+                f > 1.0,
+                "{name}"
+            );
+            solver.heave(&shape, frequency, G, RHO).expect("solves")
+        });
+        let da = (above.added_mass / below.added_mass - 1.0).abs();
+        let db = (above.damping / below.damping - 1.0).abs();
+        eprintln!("{name}: step at the grading onset a {da:.2e}, b {db:.2e}");
+        assert!(da < 2e-3 && db < 1e-2, "{name}: {da} {db}");
+    }
 }

@@ -51,8 +51,8 @@ fn shapes() -> Vec<(&'static str, SectionShape, f64)> {
 
 /// Tolerance 1e-3: the lid choice may spend a tenth of the 1 % accuracy
 /// budget of the issue. Measured with the default 1.5 body panel lengths:
-/// ≤ 7.9e-5 on the Lewis forms, ≤ 3.1e-4 on the rectangles (whose corners
-/// meet the lid); with 2.5 the effect grows to 2.0e-4 and 1.9e-3, so the
+/// ≤ 3.3e-5 on the Lewis forms, ≤ 3.8e-5 on the rectangles (whose corners
+/// meet the lid); with 2.5 the effect grows to 8.4e-5 and 2.9e-4, so the
 /// comparison resolves the lid's size.
 #[test]
 fn default_lid_is_as_good_as_one_of_body_sized_panels() {

@@ -97,7 +97,8 @@ fn lewis_forms_close_fit_against_multipoles() {
 /// panels per radiated wavelength along the half girth) raises the panel
 /// count: the full Lewis form at ω²B/2g = 20, 30, 40 (the 1000-footer's
 /// sections are solved up to 40) against 48 multipoles. Measured: a
-/// 2.4e-4 / 1.9e-4 / 1.7e-4, b ≤ 2e-5, with 23 / 34 / 45 coarse panels.
+/// 1.3e-4 / 1.1e-4 / 1.1e-4, b ≤ 2.2e-6 (relative to |ωa − ib|; b
+/// itself: tests/sections/high_frequency.rs).
 #[test]
 fn high_frequency_meshes_stay_accurate() {
     let (form, shape) = lewis(3.5, 1.0, 0.95);

@@ -8,36 +8,48 @@ use springing::sections::coefficients::SectionSolver;
 use springing::sections::radiation::{Frequency, HeaveRadiation};
 
 /// b from the pressure integral against ρ g² |A_w|²/ω³ from the far field
-/// (THEORY.md §4), on the default fine mesh (no extrapolation: the energy
-/// relation is a property of each discrete solution). Tolerance 0.5 %
-/// where radiation matters (b ≥ 0.05 ω a); above that frequency b is
-/// exponentially small and its relative error meaningless.
+/// (THEORY.md §4), as the solver reports them (default settings, both
+/// Richardson-extrapolated). Tolerance 0.5 % where radiation matters
+/// (b ≥ 0.05 ω a; measured ≤ 2.3e-3, on the rectangle B/T 4), and 1.5 %
+/// on the smooth sections up to ω²B/(2g) = 6,
+/// where b is a few thousandths of ω a (measured ≤ 8.4e-3). The fine
+/// mesh alone satisfies the relation less well on the rectangle (1.0e-2 at
+/// ω²B/(2g) = 1: the corner's first-order error, which the extrapolation
+/// removes).
 #[test]
 fn energy_relation_far_field_versus_pressure() {
-    let solver = SectionSolver {
-        extrapolate: false,
-        ..SectionSolver::default()
-    };
+    let solver = SectionSolver::default();
     let shapes = [
-        ("semicircle", semicircle().1, 2.0),
-        ("rectangle B/T=2", rectangle(2.0, 1.0), 2.0),
-        ("Lewis B/T=3.5 sigma=0.95", lewis(3.5, 1.0, 0.95).1, 3.5),
+        ("semicircle", semicircle().1, 2.0, true),
+        ("rectangle B/T=2", rectangle(2.0, 1.0), 2.0, false),
+        ("rectangle B/T=4", rectangle(4.0, 1.0), 4.0, false),
+        (
+            "Lewis B/T=3.5 sigma=0.95",
+            lewis(3.5, 1.0, 0.95).1,
+            3.5,
+            true,
+        ),
     ];
-    for (name, shape, beam) in shapes {
-        let mut worst = 0.0_f64;
-        for nd in [0.02, 0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0] {
+    for (name, shape, beam, smooth) in shapes {
+        let (mut worst, mut worst_high) = (0.0_f64, 0.0_f64);
+        for nd in [0.02, 0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0] {
             let omega = omega_for(nd, beam);
             let c = solver
                 .heave(&shape, Frequency::Finite(omega), G, RHO)
                 .expect("solves");
-            if c.damping < 0.05 * omega * c.added_mass {
-                continue;
-            }
             let b_far = RHO * G * G * c.wave_amplitude_ratio.powi(2) / omega.powi(3);
-            worst = worst.max((c.damping - b_far).abs() / c.damping);
+            let mismatch = (c.damping - b_far).abs() / c.damping;
+            if c.damping >= 0.05 * omega * c.added_mass {
+                worst = worst.max(mismatch);
+            } else if smooth {
+                worst_high = worst_high.max(mismatch);
+            }
         }
-        eprintln!("{name}: energy relation worst mismatch {worst:.2e}");
+        eprintln!(
+            "{name}: energy relation worst mismatch {worst:.2e} (b >= 0.05 w a), {worst_high:.2e} above"
+        );
         assert!(worst < 5e-3, "{name}: {worst}");
+        assert!(worst_high < 1.5e-2, "{name}: {worst_high}");
     }
 }
 
@@ -74,7 +86,7 @@ fn damping_vanishes_at_both_ends_of_the_frequency_range() {
 /// default (extrapolated) settings must hit it within 0.5 % (acceptance),
 /// at the default panel count (a 16-chord polygon, meshed with exactly the
 /// default 16 + 32 panels; its area falls short of the circle's by
-/// 0.64 %) and on a 64-chord one. Measured a(∞)/(ρπR²/2) = 0.99818 and
+/// 0.64 %) and on a 64-chord one. Measured a(∞)/(ρπR²/2) = 0.99825 and
 /// 0.99989.
 #[test]
 fn infinite_frequency_added_mass_of_the_semicircle() {

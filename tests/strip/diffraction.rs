@@ -61,10 +61,7 @@ fn haskind_route_equals_strip_sum_of_direct_diffraction() {
                 }
                 let shape = SectionShape::new(s.contour.clone());
                 let f = Frequency::Finite(w);
-                let coarse = shape.mesh(
-                    solver.coarse_panels(&shape, f, g),
-                    solver.coarse_lid_panels(&shape, f, g),
-                );
+                let coarse = solver.coarse_mesh(&shape, f, g);
                 let d = |m| {
                     beam_sea_heave_excitation(&shape, m, w, g, rho)
                         .expect("solves")
