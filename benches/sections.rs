@@ -1,7 +1,8 @@
 //! Section hydrodynamics: one heave solve of a box-like Great Lakes midship
 //! section (Lewis B/T = 3.5, σ = 0.95, 16 contour points) at the springing
-//! frequency ω²B/(2g) = 6, with the default settings (32 body panels on
-//! the fine mesh, 16 on the coarse one, lid, Richardson): cold (every
+//! frequency ω²B/(2g) = 6, with the default settings (32 body panels
+//! requested on the fine mesh, 16 on the coarse one, which the waterline
+//! grading makes 44 and 22 on this 16-chord contour; lid; Richardson): cold (every
 //! influence computed) and as in a hull sweep (the frequency-independent
 //! logarithmic influences of the meshes cached); and its parts: the Green
 //! function, one E1 evaluation, one dense solve.
@@ -44,7 +45,7 @@ fn section(c: &mut Criterion) {
                 .coefficients()
         })
     });
-    // The dense solve alone, on the fine mesh's 54 unknowns.
+    // The dense solve alone, on the fine mesh's unknowns (60).
     let mesh = solver.coarse_mesh(&shape, frequency, g).refined();
     let n = mesh.body.len() + mesh.lid.len();
     let matrix = faer::Mat::<Complex64>::from_fn(n, n, |i, j| {

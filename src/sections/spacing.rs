@@ -27,11 +27,13 @@
 //! the section, where the potential varies as e^{Kz} and where body and
 //! free surface meet. At ω²B/(2g) ≈ 6–7, the two-node springing range of
 //! a Great Lakes carrier, equal panels leave one or two panels there.
-//! Measured on the 1000-footer's midship section against a converged
-//! solution, b and |A_w| at ω²B/(2g) = 6 were 66 % and 43 % too high with
-//! equal panels and are within 2.0 % and 1.8 % with the default grading
-//! (tests/sections/high_frequency.rs has the checks against the
-//! independent multipole solution). The floor φ keeps the bottom, where
+//! Measured on the 1000-footer's midship section as shipped (nine
+//! offsets) at ω²B/(2g) = 6 against a 256-panel solution, b and |A_w|
+//! were 66 % and 43 % too high with equal panels at the default count and
+//! are within 2.0 % and 1.8 % with the default grading;
+//! tests/sections/high_frequency.rs has the checks against the
+//! independent multipole solution (on a close-fit map of that section:
+//! 20 % / 16 % → 1.4 % / 2.7 %). The floor φ keeps the bottom, where
 //! the heave pressure acts, as well resolved as before: pure grading
 //! (φ → 0) moves panels off a rectangle's bottom and costs it accuracy
 //! in a (8e-4 → 4.8e-3 against the conformal-map multipoles).

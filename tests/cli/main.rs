@@ -205,7 +205,7 @@ fn sections_json_has_the_documented_shape() {
 /// close-fit conformal map per station) on the shipped 1000-footer: same
 /// JSON shape plus the map's fit distances, and within 2 % of the default
 /// close-fit solver at every station and frequency (a relative to a, b
-/// relative to |ωa − ib|; measured 0.91 % and 0.98 %: the maps round the
+/// relative to |ωa − ib|; measured 0.92 % and 0.99 %: the maps round the
 /// bilges by up to 2.8 cm on a 32 m beam).
 #[test]
 fn sections_by_multipoles_agree_with_the_close_fit_solver() {
