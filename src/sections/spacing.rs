@@ -11,7 +11,7 @@
 //!
 //! — a fraction φ of the equal-panel density from the keel up to
 //! x_t = 1 − (pφ)^{−p/(p−1)}, then panels shrinking towards the waterline
-//! as (1 − x)^{(p−1)/p}, the last one S/n^p long. The cumulative count has
+//! as (1 − x)^{(p−1)/p}, the last one about S/n^p long. The cumulative count has
 //! the closed form
 //!
 //! ```text
@@ -20,7 +20,8 @@
 //! ```
 //!
 //! and the mesher places a segment's panels at equal steps of N. p = 1
-//! (with φ ≤ 1) is equal panels.
+//! (with φ ≤ 1) is equal panels. The default solver grades from K T = 1
+//! on ([`super::coefficients::SectionSolver::grading_onset`]).
 //!
 //! **Why.** The radiated wave — and with it the damping b and, by the
 //! Haskind relation, the wave excitation — is formed in the top 1/K of
