@@ -207,10 +207,20 @@ fn spectrum_of(
 }
 
 impl Assessment {
-    /// Runs the pipeline. `progress(stage, done, total)` is called from
-    /// worker threads.
+    /// Runs the pipeline with the default section numerics.
+    /// `progress(stage, done, total)` is called from worker threads.
     pub fn new(
         ship: &Ship,
+        progress: &(dyn Fn(Stage, usize, usize) + Sync),
+    ) -> Result<Assessment, Error> {
+        Self::with_section_solver(ship, &SectionSolver::default(), progress)
+    }
+
+    /// [`Assessment::new`] with the section numerics `solver` (e.g. a
+    /// finer mesh for a convergence study, tests/response/convergence.rs).
+    pub fn with_section_solver(
+        ship: &Ship,
+        solver: &SectionSolver,
         progress: &(dyn Fn(Stage, usize, usize) + Sync),
     ) -> Result<Assessment, Error> {
         let hull = ship.hull_or_error()?;
@@ -309,7 +319,7 @@ impl Assessment {
             &section_grid,
             ship.gravity,
             ship.water_density,
-            &SectionSolver::default(),
+            solver,
             &|done, total| progress(Stage::Sections, done, total),
         )?;
         timings.sections = t.elapsed().as_secs_f64();

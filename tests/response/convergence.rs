@@ -1,8 +1,11 @@
 //! Convergence of the assessment with the number of encounter frequencies
 //! on which the sections are solved (`analysis.section_frequencies`): the
-//! sectional coefficients are interpolated (PCHIP) between them.
+//! sectional coefficients are interpolated (PCHIP) between them; and with
+//! the section meshes.
 
 use springing::assessment::Assessment;
+use springing::report::run::two_node_peak;
+use springing::sections::coefficients::SectionSolver;
 use springing::ship::Ship;
 use std::path::Path;
 
@@ -44,4 +47,40 @@ fn results_converge_with_the_section_frequencies() {
             assert!(e < 1e-3, "default grid: {e}");
         }
     }
+}
+
+/// The shipped 1000-footer with the default section meshes against meshes
+/// four times finer (128 body panels requested, lid panels as long as the
+/// body's): the resonant two-node peak of every condition (the springing
+/// response; its excitation at ω²B/2g ≈ 7 is where the sections are
+/// hardest) and the 2-node wet frequency. Measured: peaks within 1.5 %
+/// (1.3 % in beam seas; the equal body panels of earlier versions were
+/// 5.3 % off there), wet frequency 7.9e-5. Tolerance 3 %, twice the
+/// measured gap: the default mesh is not the converged answer, and this
+/// bounds how far it is.
+#[test]
+fn springing_peaks_converge_with_the_section_meshes() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft.toml");
+    let text = std::fs::read_to_string(&path).expect("shipped file");
+    let ship = Ship::from_toml(&text, &path).expect("valid");
+    let fine = SectionSolver {
+        panels: 128,
+        lid_panel_length: 1.0,
+        ..SectionSolver::default()
+    };
+    let run = |solver: &SectionSolver| {
+        Assessment::with_section_solver(&ship, solver, &|_, _, _| {}).expect("runs")
+    };
+    let (coarse, fine) = (run(&SectionSolver::default()), run(&fine));
+    let wet = |a: &Assessment| a.wet.iter().find(|w| w.index == 2).expect("2-node").omega;
+    let wet_gap = (wet(&coarse) / wet(&fine) - 1.0).abs();
+    let mut worst = 0.0_f64;
+    for (c, f) in coarse.conditions.iter().zip(&fine.conditions) {
+        let peak = |a: &Assessment, r| two_node_peak(r, Some(wet(a))).map(|p| p.0);
+        if let (Some(pc), Some(pf)) = (peak(&coarse, &c.response), peak(&fine, &f.response)) {
+            worst = worst.max((pc / pf - 1.0).abs());
+        }
+    }
+    eprintln!("1000-footer, default vs 4x finer sections: springing peaks {worst:.2e}, wet 2-node frequency {wet_gap:.1e}");
+    assert!(worst < 3e-2 && wet_gap < 1e-3, "{worst} {wet_gap}");
 }
