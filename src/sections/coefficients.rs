@@ -49,7 +49,7 @@ pub struct SectionSolver {
     /// K T (K = ω²/g, T the section's draft) from which the body panels are
     /// graded; below it they are equal, the wave decaying little over the
     /// draft (ω = ∞ is graded). Equal panels are accurate there (b within
-    /// 3.6e-3 of itself just below K T = 1 on the two sections of
+    /// 3.63e-3 of itself just below K T = 1 on the two sections of
     /// tests/sections/high_frequency.rs), and the low frequencies are the
     /// costly ones of a sweep (the near-zero series of e^z E1). The
     /// coefficients step at the onset by ≤ 1.7e-4 in a and ≤ 5.6e-3 in b
@@ -90,8 +90,8 @@ impl SectionSolver {
     /// held at a fixed coarse count spoils it, measured on the far-field
     /// Haskind check 0.4 % → 1.8 %). Measured against equal lid and body
     /// panels over ω²B/(2g) ∈ [0.02, 12] (tests/sections/lid.rs): the
-    /// default 1.5 body panel lengths change a and b by ≤ 3.3e-5 of
-    /// |ωa − ib| on three Lewis forms and ≤ 3.8e-5 on two rectangles, and
+    /// default 1.5 body panel lengths change a and b by ≤ 3.32e-5 of
+    /// |ωa − ib| on three Lewis forms and ≤ 3.78e-5 on two rectangles, and
     /// make a solve ≈ 20 % faster (a fifth fewer wave-term evaluations, a
     /// smaller system); 2.5 lengths would change them by up to 2.9e-4.
     pub fn coarse_lid_panels(

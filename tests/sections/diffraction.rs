@@ -3,7 +3,7 @@
 //! tolerance 1 % (acceptance), and the far-field Haskind relation
 //! |f^FK + f^D| = ρ g |A_w| / k for a symmetric section, which ties the
 //! excitation to the independently computed radiated wave (tolerance 1 %
-//! for ω²B/(2g) ≤ 2; measured ≤ 1.9e-3 there).
+//! for ω²B/(2g) ≤ 2; measured ≤ 1.84e-3 there).
 
 use super::support::*;
 use springing::sections::coefficients::SectionSolver;

@@ -21,7 +21,7 @@
 //!
 //! | section, ω²B/(2g) | equal panels | graded (default) |
 //! |---|---|---|
-//! | Lewis / midship map, just below the grading onset K T = 1 (1.75) | 1.9e-3 / 3.6e-3 (b) | (equal panels there) |
+//! | Lewis / midship map, just below the grading onset K T = 1 (1.75) | 1.93e-3 / 3.63e-3 (b) | (equal panels there) |
 //! | Lewis, 3 | 6.9e-3 / 5.0e-3 | 4.7e-4 / 3.1e-4 |
 //! | Lewis, 6 | 4.5e-2 / 3.5e-2 | 1.7e-3 / 5.1e-3 |
 //! | midship map, 3 | 1.5e-2 / 1.1e-2 | 1.4e-3 / 6.0e-4 |

@@ -51,7 +51,7 @@ fn shapes() -> Vec<(&'static str, SectionShape, f64)> {
 
 /// Tolerance 1e-3: the lid choice may spend a tenth of the 1 % accuracy
 /// budget of the issue. Measured with the default 1.5 body panel lengths:
-/// ≤ 3.3e-5 on the Lewis forms, ≤ 3.8e-5 on the rectangles (whose corners
+/// ≤ 3.32e-5 on the Lewis forms, ≤ 3.78e-5 on the rectangles (whose corners
 /// meet the lid); with 2.5 the effect grows to 8.4e-5 and 2.9e-4, so the
 /// comparison resolves the lid's size.
 #[test]

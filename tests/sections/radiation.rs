@@ -10,7 +10,7 @@ use springing::sections::radiation::{Frequency, HeaveRadiation};
 /// b from the pressure integral against ρ g² |A_w|²/ω³ from the far field
 /// (THEORY.md §4), as the solver reports them (default settings, both
 /// Richardson-extrapolated). Tolerance 0.5 % where radiation matters
-/// (b ≥ 0.05 ω a; measured ≤ 2.3e-3, on the rectangle B/T 4), and 1.5 %
+/// (b ≥ 0.05 ω a; measured ≤ 2.32e-3, on the rectangle B/T 4), and 1.5 %
 /// on the smooth sections up to ω²B/(2g) = 6,
 /// where b is a few thousandths of ω a (measured ≤ 8.4e-3). The fine
 /// mesh alone satisfies the relation less well on the rectangle (1.0e-2 at

@@ -8,11 +8,11 @@
 //! Two comparisons over ω²B/(2g) ∈ [0.05, 3]:
 //! - on the map's own contour (the same geometry for both methods, a
 //!   128-point polygon for the close-fit solver): the two solvers agree to
-//!   the 1 % (measured ≤ 1.9e-4);
+//!   the 1 % (measured ≤ 1.93e-4);
 //! - on the true rectangle (close-fit) against the map (multipoles): the
-//!   issue's 3 % (measured ≤ 9.1e-4 at B/T 2, 1.3e-3 at B/T 4), the
+//!   issue's 3 % (measured ≤ 9.12e-4 at B/T 2, 1.32e-3 at B/T 4), the
 //!   remainder being the map's rounded corners: at B/T 2 it falls from
-//!   1.4e-2 with 4 map parameters to 2.9e-3 with 8 and 9.1e-4 with 16
+//!   1.38e-2 with 4 map parameters to 2.95e-3 with 8 and 9.12e-4 with 16
 //!   (second test).
 //!
 //! a is compared relative to a, b relative to |ωa − ib| as in
