@@ -332,6 +332,96 @@ fn section_case(
     })
 }
 
+/// Damping b and radiated wave |A_w|, each relative to itself, across the
+/// springing range of the shipped 1000-footer: its largest station
+/// through a 16-parameter close-fit conformal map, whose own contour
+/// (64 chords) the close-fit solver gets, against 48 multipoles on the map
+/// (tests/sections/high_frequency.rs checks the same at 3 and 6).
+fn springing_range_case(root: &Path) -> Result<Case, Error> {
+    let file = root.join("ships").join("great-lakes-1000ft.toml");
+    let ship = Ship::from_file(&file)?;
+    let hull = ship.hull_or_error()?;
+    let invalid = |what: &str, value: f64| crate::InputError::Invalid {
+        file: file.clone(),
+        errors: vec![crate::FieldError::new(what, value, "a valid conformal map")],
+    };
+    let station = hull
+        .stations
+        .iter()
+        .max_by(|a, b| a.area().total_cmp(&b.area()))
+        .ok_or_else(|| invalid("hull.station", 0.0))?;
+    let beam = station.beam();
+    let map =
+        ConformalMap::fit(&station.contour, 16).ok_or_else(|| invalid("station x", station.x))?;
+    let shape = map.conformal_shape(64);
+    let (g, rho) = (ship.gravity, ship.water_density);
+    let solver = SectionSolver::default();
+    let (mut rows, mut ratio_b, mut ratio_a) = (Vec::new(), Vec::new(), Vec::new());
+    for nd in [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0] {
+        let omega = (nd * 2.0 * g / beam).sqrt();
+        let m = heave_multipole(&map, omega, g, rho, 48);
+        let c = solver.heave(&shape, Frequency::Finite(omega), g, rho)?;
+        let a_w = (m.damping * omega.powi(3) / (rho * g * g)).sqrt();
+        let tolerance = match nd {
+            x if x <= 6.0 => 0.04,
+            x if x <= 7.0 => 0.1,
+            _ => 0.2,
+        };
+        rows.push(Row {
+            quantity: format!("b (kg/(m s)) at ω²B/2g = {nd}"),
+            engine: c.damping,
+            reference: m.damping,
+            error: rel(c.damping, m.damping),
+            tolerance,
+        });
+        rows.push(Row {
+            quantity: format!("|A_w| per unit heave at ω²B/2g = {nd}"),
+            engine: c.wave_amplitude_ratio,
+            reference: a_w,
+            error: rel(c.wave_amplitude_ratio, a_w),
+            tolerance,
+        });
+        ratio_b.push((nd, c.damping / m.damping));
+        ratio_a.push((nd, c.wave_amplitude_ratio / a_w));
+    }
+    let one: Vec<(f64, f64)> = ratio_b.iter().map(|&(x, _)| (x, 1.0)).collect();
+    Ok(Case {
+        id: "springing-range".into(),
+        title: format!(
+            "Damping and radiated wave in the springing range (1000-footer, station x = {:.1} m)",
+            station.x
+        ),
+        what: format!(
+            "2-D heave damping b and radiated-wave amplitude |A_w| of the default close-fit solver, each relative to itself (not to |ωa − ib|), for the shipped 1000-footer's largest station (B = {beam:.2} m) at ω²B/(2g) from 1 to 8; the two-node springing resonance of this ship is near ω²B/(2g) = 7, and the Haskind relation ties |A_w| to the wave excitation."
+        ),
+        source: "The engine's independent Ursell–Tasai multipole solver (48 multipoles; b converged to 1e-5 against 64) on a 16-parameter close-fit conformal map of the station, whose own contour (64 chords) the close-fit solver gets, so both solve the same geometry; |A_w| of the reference from its b by the energy relation.".into(),
+        tolerance_reason: "4 % up to ω²B/(2g) = 6, where b is a few thousandths of ωa: the accuracy the waterline grading reaches there (equal panels were 20 % off at 6). Above, b falls below 1e-3 ωa and the error grows; the tolerances of 10 % at 7 and 20 % at 8 record that accuracy, they are not a target.".into(),
+        rows,
+        overlays: vec![Overlay {
+            title: "Springing range: engine / multipoles".into(),
+            x_label: "omega² B/(2g) (-)".into(),
+            y_label: "ratio (-)".into(),
+            curves: vec![
+                Curve {
+                    label: "b, close-fit / multipoles".into(),
+                    points: ratio_b,
+                    dashed: false,
+                },
+                Curve {
+                    label: "|A_w|, close-fit / multipoles".into(),
+                    points: ratio_a,
+                    dashed: false,
+                },
+                Curve {
+                    label: "1".into(),
+                    points: one,
+                    dashed: true,
+                },
+            ],
+        }],
+    })
+}
+
 /// The 1000-footers: wet 2-node frequency against the measured 0.33 Hz,
 /// and the two bending-moment routes.
 fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
@@ -468,6 +558,7 @@ fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
 pub fn run(root: &Path) -> Result<Validation, Error> {
     let mut cases = vec![beam_case()?];
     cases.extend(section_cases()?);
+    cases.push(springing_range_case(root)?);
     cases.extend(great_lakes_cases(root)?);
     Ok(Validation {
         cases,
