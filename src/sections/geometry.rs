@@ -94,6 +94,8 @@ impl SectionShape {
                 continue;
             }
             let panel = Panel { a: w[0], b: w[1] };
+            // Equal panels by equal fractions of the segment: the same
+            // panels as the count below with N(x) = x, without its rounding.
             if grading.is_uniform() {
                 let k = ((nf * len / total).round() as usize).max(1);
                 body.extend(split(panel, k));

@@ -412,7 +412,7 @@ pub fn wave_row_into(
     scratch
         .terms
         .resize(scratch.arguments.len(), WaveTerms::ZERO);
-    wave_terms_into(&scratch.arguments, &mut scratch.terms);
+    WaveTerms::all_into(&scratch.arguments, &mut scratch.terms);
     let (direct, rest) = scratch.terms.split_at(vertices.len());
     let (mirrored, at_splits) = rest.split_at(vertices.len());
     let mut splits = scratch.splits.iter().zip(at_splits).peekable();
@@ -434,13 +434,8 @@ pub fn wave_row_into(
 /// The wave terms at every argument of `arguments` ([`WaveTerms::all_into`]).
 pub(super) fn wave_terms_of(arguments: &[Complex64]) -> Vec<WaveTerms> {
     let mut terms = vec![WaveTerms::ZERO; arguments.len()];
-    wave_terms_into(arguments, &mut terms);
+    WaveTerms::all_into(arguments, &mut terms);
     terms
-}
-
-/// [`wave_terms_of`] written into `terms` (of the same length).
-fn wave_terms_into(arguments: &[Complex64], terms: &mut [WaveTerms]) {
-    WaveTerms::all_into(arguments, terms);
 }
 
 /// w = K(z + z_Q + i|y − y_Q|) of vertex `q` seen from `p`.
