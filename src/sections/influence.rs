@@ -52,7 +52,7 @@
 use super::green::regular_part;
 use super::panel::Panel;
 use super::wave_terms::{TermColumns, WaveTerms};
-use crate::elementary::{exp_all, exp_mean, ln_all};
+use crate::elementary::{atan2, exp_all, exp_mean, ln_all};
 use crate::quadrature::{GAUSS2, GAUSS4, GAUSS8};
 use num_complex::Complex64;
 use wide::{f64x4, CmpEq, CmpLt};
@@ -370,8 +370,14 @@ pub fn logarithmic_row_into(
     }
     logs.resize(squared.len(), 0.0);
     ln_all(squared, logs);
-    // ln r = ½ ln r².
-    let ln = |vertex: usize, part: usize| 0.5 * logs[4 * vertex + part];
+    // ln r = ½ ln r² of the four parts of a vertex, as lanes.
+    let ln = |vertex: usize| {
+        let l = &logs[4 * vertex..4 * vertex + 4];
+        f64x4::from([l[0], l[1], l[2], l[3]]) * 0.5
+    };
+    // The parts that run from a to b (the panel and its image) are lanes
+    // 0 and 1; a mirror runs from b' to a' (lanes 2 and 3).
+    let forward = f64x4::from([-1.0, -1.0, 0.0, 0.0]).cmp_lt(f64x4::ZERO);
     let weights = f64x4::from([1.0, sign, 1.0, sign]);
     let (py, pz) = (f64x4::splat(p[0]), f64x4::splat(p[1]));
     row.reserve(sources.len());
@@ -391,10 +397,10 @@ pub fn logarithmic_row_into(
             }
             eta = f64x4::from(e);
         }
-        let alpha = (eta * l).atan2(eta * eta - xi * (l - xi));
-        // End logarithms of the four parts; a mirror runs from b' to a'.
-        let ln_a = f64x4::from([ln(a, 0), ln(a, 1), ln(b, 2), ln(b, 3)]);
-        let ln_b = f64x4::from([ln(b, 0), ln(b, 1), ln(a, 2), ln(a, 3)]);
+        let alpha = atan2(eta * l, eta * eta - xi * (l - xi));
+        // End logarithms of the four parts.
+        let (at_a, at_b) = (ln(a), ln(b));
+        let (ln_a, ln_b) = (forward.blend(at_a, at_b), forward.blend(at_b, at_a));
         let (u0, u1) = (-xi, l - xi);
         // u ln r → 0 where r → 0 (only u = 0 can have r = 0).
         let zero = f64x4::ZERO;

@@ -27,7 +27,7 @@
 
 use super::e1::{e1_series_with_log, exp_e1_to, uses_series, EULER_GAMMA};
 use super::e1_table::{gather, on_grid, Expansion, RECIPROCALS, TABLE_MIN, TOLERANCE};
-use crate::elementary::{ln_all, Complex4};
+use crate::elementary::{atan2, ln_all, Complex4};
 use num_complex::Complex64;
 use wide::{f64x4, CmpEq, CmpLe, CmpLt};
 
@@ -186,7 +186,7 @@ impl WaveTerms {
 
     /// Four points with 0 < |z| < 0.75, Im z ≥ 0:
     /// the power series of E1 on four lanes, run until every lane has
-    /// converged; arg z and e^z from `wide`, ln |z| by [`ln_all`].
+    /// converged; arg z by [`atan2`], e^z from `wide`, ln |z| by [`ln_all`].
     fn near4(z: [Complex64; 4]) -> [WaveTerms; 4] {
         let z = Complex4::from_lanes(z);
         // Principal branch, Im ln z = +π on the negative real axis (from
@@ -200,7 +200,7 @@ impl WaveTerms {
                 ln_all(&r2, &mut ln);
                 f64x4::from(ln) * 0.5
             },
-            im: on_cut.blend(f64x4::splat(std::f64::consts::PI), z.im.atan2(z.re)),
+            im: on_cut.blend(f64x4::splat(std::f64::consts::PI), atan2(z.im, z.re)),
         };
         let minus_z = -z;
         let tolerance = f64x4::splat(TOLERANCE * TOLERANCE);
