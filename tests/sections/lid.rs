@@ -50,10 +50,12 @@ fn shapes() -> Vec<(&'static str, SectionShape, f64)> {
 }
 
 /// Tolerance 1e-3: the lid choice may spend a tenth of the 1 % accuracy
-/// budget of the issue. Measured with the default 1.5 body panel lengths:
-/// ≤ 3.32e-5 on the Lewis forms, ≤ 3.78e-5 on the rectangles (whose corners
-/// meet the lid); with 2.5 the effect grows to 8.4e-5 and 2.9e-4, so the
-/// comparison resolves the lid's size.
+/// budget of the issue. Measured with the default 1.5 body panel lengths
+/// (graded body panels from K T = 1): ≤ 6.95e-5 on the Lewis forms,
+/// ≤ 2.59e-4 on the rectangles (whose corners meet the lid); with 2.5 the
+/// effect grows to 1.95e-4 and 8.61e-4, so the comparison resolves the
+/// lid's size. (Relative to b itself at ω²B/2g = 6 the lid matters more:
+/// tests/sections/high_frequency.rs and `SectionSolver::coarse_lid_panels`.)
 #[test]
 fn default_lid_is_as_good_as_one_of_body_sized_panels() {
     let default = SectionSolver::default().lid_panel_length;
