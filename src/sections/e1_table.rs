@@ -117,14 +117,21 @@ impl Table {
         let last = f64x4::splat((self.nodes - 1) as f64);
         let half = f64x4::splat(0.5);
         // Rounding of the non-negative scaled coordinates as ⌊x + ½⌋.
-        let i = (z.im * (1.0 / SPACING) + half).floor().min(last);
-        let j = (-z.re * (1.0 / SPACING) + half).floor().min(last);
+        // (No NaN reaches here: the callers take only points on the grid.)
+        let i = (z.im * (1.0 / SPACING) + half).floor().fast_min(last);
+        let j = (-z.re * (1.0 / SPACING) + half).floor().fast_min(last);
         let w0 = Complex4 {
             re: -j * SPACING,
             im: i * SPACING,
         };
-        let index = (j * f64x4::splat(self.nodes as f64) + i).to_array();
-        (w0, index.map(|k| &self.values[k as usize]))
+        // The node index, an integer below 2^52, read from the mantissa of
+        // index + 2^52 (no saturating float-to-integer conversion).
+        const TWO_52: f64 = 4_503_599_627_370_496.0;
+        let index = (j * f64x4::splat(self.nodes as f64) + i + TWO_52).to_array();
+        (
+            w0,
+            index.map(|k| &self.values[(k.to_bits() & ((1 << 52) - 1)) as usize]),
+        )
     }
 }
 
