@@ -9,6 +9,10 @@
 //! extrapolated semicircle values agree with the multipole solution to
 //! ≤ 3.6e-4 on a 64-chord polygon and ≤ 2.5e-3 on a 16-chord one, most of
 //! it the chords' departure from the circle (tests/sections/multipole.rs).
+//! a(ω) converges at first order at every frequency (observed 0.97–1.02
+//! at ω²B/(2g) = 0.05 … 7, tests/sections/radiation.rs); b and |A_w| do
+//! not follow one order above ω²B/(2g) ≈ 1 (a body and a lid error of
+//! opposite sign), and their accuracy rests on the multipole comparisons.
 //!
 //! The body panels are graded towards the waterline
 //! ([`super::spacing`]): the damping and the radiated wave at high

@@ -208,6 +208,47 @@ fn convergence_with_panel_count() {
     }
 }
 
+/// The Richardson step assumes first-order convergence; for a(ω) that
+/// holds at every frequency, not only at ω = ∞. Measured on the benchmark
+/// section (Lewis B/T 3.5, σ 0.95, 16 chords) with four nested meshes
+/// from the default coarse mesh (22 + 8 panels above the grading onset),
+/// the observed orders between successive triples are 0.97–1.02 at
+/// ω²B/(2g) = 0.05, 1, 3 and 7; asserted in [0.85, 1.25].
+///
+/// b and |A_w| do not follow one order (session 9: observed between
+/// −5 and 3 on the same meshes, erratic): above ω²B/(2g) ≈ 1 their error
+/// is the sum of a body part and a lid part of opposite sign (refining
+/// the lid alone moves b at ω²B/(2g) = 7 on the midship map from −31 %
+/// to +16 % on the coarse mesh), so their accuracy is established
+/// against the multipoles (multipole.rs, high_frequency.rs), not by the
+/// extrapolation's theory.
+#[test]
+fn added_mass_converges_at_first_order_at_every_frequency() {
+    let shape = lewis_chords(3.5, 1.0, 0.95, DEFAULT_CHORDS).1;
+    let solver = SectionSolver::default();
+    for nd in [0.05, 1.0, 3.0, 7.0] {
+        let f = Frequency::Finite(omega_for(nd, 3.5));
+        let mut mesh = solver.coarse_mesh(&shape, f, G);
+        let mut a = Vec::new();
+        for _ in 0..4 {
+            a.push(
+                HeaveRadiation::new(&mesh, f, G, RHO)
+                    .expect("solves")
+                    .added_mass,
+            );
+            mesh = mesh.refined();
+        }
+        let orders: Vec<f64> = a
+            .windows(3)
+            .map(|w| ((w[0] - w[1]) / (w[1] - w[2])).log2())
+            .collect();
+        eprintln!("w^2B/2g = {nd}: observed orders of a {orders:.3?}");
+        for p in orders {
+            assert!((0.85..=1.25).contains(&p), "{nd}: {p}");
+        }
+    }
+}
+
 /// The potential returned on the contour is the field of the solved
 /// sources: evaluated just off a collocation point it reproduces the body
 /// condition ∂φ/∂n = n_z.
