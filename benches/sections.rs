@@ -20,53 +20,56 @@ use springing::sections::radiation::Frequency;
 use springing::sections::wave_terms::WaveTerms;
 use std::hint::black_box;
 
-fn section(c: &mut Criterion) {
-    let (g, rho, beam) = (9.81, 1000.0, 32.0);
-    let form = LewisForm::fit(beam, beam / 3.5, 0.95).expect("Lewis form");
-    let shape = SectionShape::new(form.contour(16));
-    let omega = (6.0 * 2.0 * g / beam).sqrt();
-    let solver = SectionSolver::default();
-    let frequency = Frequency::Finite(omega);
-    c.bench_function("section_heave_default", |b| {
+/// `name`: one cold solve of `shape` at `frequency` (every influence
+/// computed); `name`_cached_logs: the same as in a hull sweep (the
+/// logarithmic influences of the meshes cached, filled before timing).
+fn cold_and_in_a_sweep(
+    c: &mut Criterion,
+    name: &str,
+    solver: &SectionSolver,
+    shape: &SectionShape,
+    frequency: Frequency,
+) {
+    let (g, rho) = (9.81, 1000.0);
+    c.bench_function(name, |b| {
         b.iter(|| {
             solver
-                .heave(black_box(&shape), frequency, g, rho)
+                .heave(black_box(shape), frequency, g, rho)
                 .expect("solves")
         })
     });
     let cache = RankineCache::default();
     solver
-        .heave_solutions_cached(&shape, frequency, g, rho, Some(&cache))
+        .heave_solutions_cached(shape, frequency, g, rho, Some(&cache))
         .expect("solves");
-    c.bench_function("section_heave_default_cached_logs", |b| {
+    c.bench_function(&format!("{name}_cached_logs"), |b| {
         b.iter(|| {
             solver
-                .heave_solutions_cached(black_box(&shape), frequency, g, rho, Some(&cache))
+                .heave_solutions_cached(black_box(shape), frequency, g, rho, Some(&cache))
                 .expect("solves")
                 .coefficients()
         })
     });
+}
+
+fn section(c: &mut Criterion) {
+    let (g, beam) = (9.81, 32.0);
+    let form = LewisForm::fit(beam, beam / 3.5, 0.95).expect("Lewis form");
+    let shape = SectionShape::new(form.contour(16));
+    let omega = (6.0 * 2.0 * g / beam).sqrt();
+    let solver = SectionSolver::default();
+    let frequency = Frequency::Finite(omega);
+    cold_and_in_a_sweep(c, "section_heave_default", &solver, &shape, frequency);
     // Below the grading onset (K T < 1: equal body panels, 32 + 16), at
     // ω²B/(2g) = 1, cold and in a sweep.
     let low = Frequency::Finite((2.0 * g / beam).sqrt());
-    c.bench_function("section_heave_default_below_grading", |b| {
-        b.iter(|| {
-            solver
-                .heave(black_box(&shape), low, g, rho)
-                .expect("solves")
-        })
-    });
-    solver
-        .heave_solutions_cached(&shape, low, g, rho, Some(&cache))
-        .expect("solves");
-    c.bench_function("section_heave_default_below_grading_cached_logs", |b| {
-        b.iter(|| {
-            solver
-                .heave_solutions_cached(black_box(&shape), low, g, rho, Some(&cache))
-                .expect("solves")
-                .coefficients()
-        })
-    });
+    cold_and_in_a_sweep(
+        c,
+        "section_heave_default_below_grading",
+        &solver,
+        &shape,
+        low,
+    );
     // The dense solve alone, on the fine mesh's unknowns (60).
     let mesh = solver.coarse_mesh(&shape, frequency, g).refined();
     let n = mesh.body.len() + mesh.lid.len();

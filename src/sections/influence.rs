@@ -418,6 +418,13 @@ pub fn logarithmic_row_into(
     }
 }
 
+/// e^{K(z + iy)} at `p`: the field-point factor of e^{w̄} (with the
+/// vertex factors of [`VertexWaves`]) and of the rank-one row factors of
+/// [`super::radiation`].
+pub fn field_factor(k: f64, p: [f64; 2]) -> Complex64 {
+    Complex64::from_polar((k * p[1]).exp(), k * p[0])
+}
+
 /// ∫ R over every source panel and its mirror seen from `p` (the
 /// frequency-dependent part, wavenumber `k` > 0). The wave terms of all
 /// distinct panel ends (consecutive panels share one) and of their mirror
@@ -455,7 +462,9 @@ pub fn wave_row_into(
 /// the wave ([`SHORT_PANEL`]); the others, and the halves crossing the
 /// vertical of `p`, by the general closed form or quadrature of
 /// [`wave_row`]. `waves` are the vertex factors of e^{w̄} of `sources`
-/// at `k` ([`VertexWaves::new`]).
+/// at `k` ([`VertexWaves::new`]). Returns the field factor e^{K(z + iy)}
+/// of `p` ([`field_factor`]), computed on the way, for the caller's
+/// rank-one row factors.
 #[allow(clippy::too_many_arguments)]
 pub fn wave_matrix_row_into(
     k: f64,
@@ -466,7 +475,7 @@ pub fn wave_matrix_row_into(
     scratch: &mut RowScratch,
     gradient: &mut Vec<f64>,
     mut value: Option<&mut Vec<f64>>,
-) {
+) -> Complex64 {
     let terms = VertexTerms::evaluate(k, p, sources, waves, scratch);
     let two_ln_k = 2.0 * k.ln();
     let inverse_k = 1.0 / k;
@@ -508,6 +517,7 @@ pub fn wave_matrix_row_into(
             value[start_v + j] = v;
         }
     }
+    terms.field
 }
 
 /// (Re d·∇∫R ds, Re ∫R ds) of panel `j` and its mirror as
@@ -600,6 +610,8 @@ fn matrix_lanes(
 /// split points ([`VertexTerms::evaluate`]), as columns: vertex v at v,
 /// its mirror image at `mirror` + v, split m at `split` + m.
 struct VertexTerms<'a> {
+    /// e^{K(z + iy)} at the field point ([`field_factor`]).
+    field: Complex64,
     columns: &'a TermColumns,
     mirror: usize,
     split: usize,
@@ -638,7 +650,7 @@ impl<'a> VertexTerms<'a> {
         WaveTerms::all_into(&scratch.arguments, &mut scratch.terms);
         // e^{w̄} from the factors (the grid path leaves it out).
         let nv = vertices.len();
-        let field = Complex64::from_polar((k * p[1]).exp(), k * p[0]);
+        let field = field_factor(k, p);
         let [re, im] = &mut scratch.terms.wave;
         let (re_direct, re_rest) = re.split_at_mut(nv);
         let (re_mirrored, re_split) = re_rest.split_at_mut(nv);
@@ -658,6 +670,7 @@ impl<'a> VertexTerms<'a> {
             (*re, *im) = (wave.re, wave.im);
         }
         VertexTerms {
+            field,
             columns: &scratch.terms,
             mirror: vertices.len(),
             split: 2 * vertices.len(),

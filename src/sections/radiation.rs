@@ -236,9 +236,11 @@ impl SymmetricSolution {
             gradient.clear();
             value.clear();
             let value_out = on_body.then_some(&mut value);
-            match (k, &lid_block, &body_set, &body_waves, &waves) {
+            // The field factor e^{K(z + iy)} of p comes back from the row
+            // kernel (finite frequency only).
+            let field = match (k, &lid_block, &body_set, &body_waves, &waves) {
                 (Some(k), Some(block), Some(body), Some(body_waves), _) if !on_body => {
-                    wave_matrix_row_into(
+                    let field = wave_matrix_row_into(
                         k,
                         p,
                         direction,
@@ -249,8 +251,9 @@ impl SymmetricSolution {
                         None,
                     );
                     gradient.extend((0..lid.len()).map(|j| block.at(i - nb, j).d_dz.re));
+                    Some(field)
                 }
-                (Some(k), _, _, _, Some(waves)) => wave_matrix_row_into(
+                (Some(k), _, _, _, Some(waves)) => Some(wave_matrix_row_into(
                     k,
                     p,
                     direction,
@@ -259,14 +262,15 @@ impl SymmetricSolution {
                     &mut scratch,
                     &mut gradient,
                     value_out,
-                ),
+                )),
                 _ => {
                     gradient.resize(n, 0.0);
                     if let Some(value) = value_out {
                         value.resize(n, 0.0);
                     }
+                    None
                 }
-            }
+            };
             // The logarithmic part: cached, or the lid–lid block for lid
             // rows (the body sources' part is zero there:
             // [`lid_logarithmic_row`]), or the general row.
@@ -299,8 +303,7 @@ impl SymmetricSolution {
                     *out = v + log[0];
                 }
             }
-            if let Some(k) = k {
-                let field = field_factor(k, p);
+            if let (Some(k), Some(field)) = (k, field) {
                 row_factors[i] = wave_row_factor(k, field, on_body.then_some(direction));
                 if on_body {
                     potential_factors[i] = potential_factor(field);
@@ -365,14 +368,9 @@ pub fn wave_moments(k: f64, sources: &[&Panel]) -> Vec<f64> {
         .collect()
 }
 
-/// e^{K(z + iy)} at `p`: the factor of both rank-one row factors
-/// ([`wave_row_factor`], [`potential_factor`]).
-fn field_factor(k: f64, p: [f64; 2]) -> Complex64 {
-    Complex64::from_polar((k * p[1]).exp(), k * p[0])
-}
-
 /// c_i of the rank-one imaginary part c vᵀ of the influence matrix at a
-/// collocation point with `field` = e^{K(z + iy)} ([`field_factor`]):
+/// collocation point with `field` = e^{K(z + iy)}
+/// ([`super::influence::field_factor`]):
 /// with Im ∫_{j ∪ j'} G ds = 4π e^{Kz} cos(Ky) v_j (module doc),
 /// c_i = ∂/∂n of 4π e^{Kz} cos(Ky) on the body (unit `normal` into the
 /// fluid), ∂/∂z on the lid (`normal` None, z = 0).
@@ -474,6 +472,7 @@ impl RankineInfluence {
 mod tests {
     use super::*;
     use crate::sections::geometry::SectionShape;
+    use crate::sections::influence::field_factor;
     use crate::sections::influence::Influence;
     use crate::sections::lewis::LewisForm;
 
