@@ -27,6 +27,8 @@ const BEAM_ROOTS: &str = include_str!("../tests/data/free_free_beam_roots.csv");
 /// Heave added mass of rectangles in unbounded fluid (DNV-RP-C205, Table A-1).
 const RECTANGLE_ADDED_MASS: &str =
     include_str!("../tests/data/rectangle_added_mass_infinite_frequency.csv");
+/// Vugts' (1968) measurements on a heaving semicircular cylinder.
+const SEMICIRCLE_MEASURED: &str = include_str!("../tests/data/semicircle_heave_vugts1968.csv");
 /// The measured springing frequency of the Stewart J. Cort.
 const SPRINGING_MEASURED: &str = include_str!("../tests/data/springing_frequency_measured.csv");
 
@@ -59,8 +61,19 @@ pub struct Curve {
     pub label: String,
     /// Points.
     pub points: Vec<(f64, f64)>,
-    /// Dashed (used for references).
-    pub dashed: bool,
+    /// What the curve is (how it is drawn).
+    pub kind: CurveKind,
+}
+
+/// What a curve of an overlay shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CurveKind {
+    /// Computed by the engine (solid line).
+    Engine,
+    /// A reference solution or table (dashed line).
+    Reference,
+    /// Measurements (markers, unjoined).
+    Measured,
 }
 
 /// An overlay plot: engine against reference.
@@ -170,8 +183,8 @@ fn beam_case() -> Result<Case, Error> {
             x_label: "nodes of the mode (-)".into(),
             y_label: "omega (rad/s)".into(),
             curves: vec![
-                Curve { label: "engine".into(), points: engine, dashed: false },
-                Curve { label: "Blevins (exact)".into(), points: exact, dashed: true },
+                Curve { label: "engine".into(), points: engine, kind: CurveKind::Engine },
+                Curve { label: "Blevins (exact)".into(), points: exact, kind: CurveKind::Reference },
             ],
         }],
     })
@@ -285,10 +298,138 @@ fn rectangle_infinite_case() -> Result<Case, Error> {
             x_label: "log10 a/b = log10 B/(2T) (-)".into(),
             y_label: "C_A (-)".into(),
             curves: vec![
-                Curve { label: "engine".into(), points: engine, dashed: false },
-                Curve { label: "DNV-RP-C205 Table A-1".into(), points: table, dashed: true },
+                Curve { label: "engine".into(), points: engine, kind: CurveKind::Engine },
+                Curve { label: "DNV-RP-C205 Table A-1".into(), points: table, kind: CurveKind::Reference },
             ],
         }],
+    })
+}
+
+/// The bands of K R where Vugts' measurements resolve each quantity, and
+/// the tolerance on |engine/measured − 1| there (tests/sections/experiments.rs
+/// states why).
+const SEMICIRCLE_BANDS: [(&str, f64, f64, f64); 4] = [
+    ("added_mass", 0.18, 2.2, 0.08),
+    ("damping", 0.25, 1.6, 0.07),
+    ("damping", 1.6, 2.2, 0.15),
+    ("wave", 0.3, 1.3, 0.12),
+];
+
+/// The default close-fit solver on a semicircle (64 chords) against model
+/// experiments, with the multipoles drawn for the potential-theory curve.
+fn semicircle_experiments_case() -> Result<Case, Error> {
+    let (g, rho, radius) = (9.81, 1000.0, 1.0);
+    let sigma = std::f64::consts::FRAC_PI_4;
+    let form =
+        LewisForm::fit(2.0 * radius, radius, sigma).ok_or_else(|| crate::InputError::Invalid {
+            file: "validation (built in)".into(),
+            errors: vec![crate::FieldError::new(
+                "lewis form",
+                sigma,
+                "a valid conformal map",
+            )],
+        })?;
+    let shape = SectionShape::new(form.contour(64));
+    let solver = SectionSolver::default();
+    let half_area = 0.5 * rho * std::f64::consts::PI * radius * radius;
+    // [a/(ρπR²/2), b/(ρπR²/2) √(R/g), |A_w|] by the engine and by the multipoles.
+    let both = |w_hat: f64| -> Result<[[f64; 3]; 2], Error> {
+        let omega = w_hat * (g / radius).sqrt();
+        let c = solver.heave(&shape, Frequency::Finite(omega), g, rho)?;
+        let m = heave_multipole(&form, omega, g, rho, 32);
+        let scale =
+            |a: f64, b: f64, wave: f64| [a / half_area, b / half_area * (radius / g).sqrt(), wave];
+        Ok([
+            scale(c.added_mass, c.damping, c.wave_amplitude_ratio),
+            scale(
+                m.added_mass,
+                m.damping,
+                (m.damping * omega.powi(3) / (rho * g * g)).sqrt(),
+            ),
+        ])
+    };
+    let quantities = ["added_mass", "damping", "wave"];
+    let measured: Vec<(usize, f64, f64)> = csv_rows(SEMICIRCLE_MEASURED)
+        .iter()
+        .filter_map(|r| {
+            let q = quantities.iter().position(|q| *q == r[0])?;
+            Some((q, r[1].parse().ok()?, r[2].parse().ok()?))
+        })
+        .collect();
+    let mut rows = Vec::new();
+    for (quantity, lo, hi, tolerance) in SEMICIRCLE_BANDS {
+        let q = quantities.iter().position(|n| *n == quantity).unwrap_or(0);
+        let (mut worst, mut at) = (0.0_f64, (f64::NAN, f64::NAN, f64::NAN));
+        for &(_, w_hat, value) in measured
+            .iter()
+            .filter(|(k, w, _)| *k == q && (lo..=hi).contains(&(w * w)))
+        {
+            let engine = both(w_hat)?[0][q];
+            if rel(engine, value) >= worst {
+                (worst, at) = (rel(engine, value), (w_hat, engine, value));
+            }
+        }
+        rows.push(Row {
+            quantity: format!(
+                "{quantity}, worst of K R {lo}…{hi} (at ω√(R/g) = {:.3})",
+                at.0
+            ),
+            engine: at.1,
+            reference: at.2,
+            error: worst,
+            tolerance,
+        });
+    }
+    let curve_points = (0..=40).map(|i| 0.1 + 1.4 * i as f64 / 40.0);
+    let mut curves = [vec![], vec![], vec![], vec![], vec![], vec![]];
+    for w_hat in curve_points {
+        let [engine, exact] = both(w_hat)?;
+        for q in 0..3 {
+            curves[q].push((w_hat, engine[q]));
+            curves[3 + q].push((w_hat, exact[q]));
+        }
+    }
+    let labels = [
+        ("Semicircle heave added mass", "a/(ρπR²/2) (-)"),
+        ("Semicircle heave damping", "b/(ρπR²/2)·√(R/g) (-)"),
+        ("Semicircle radiated wave", "|A_w|/heave amplitude (-)"),
+    ];
+    let overlays = (0..3)
+        .map(|q| Overlay {
+            title: labels[q].0.into(),
+            x_label: "ω√(R/g) (-)".into(),
+            y_label: labels[q].1.into(),
+            curves: vec![
+                Curve {
+                    label: "engine".into(),
+                    points: curves[q].clone(),
+                    kind: CurveKind::Engine,
+                },
+                Curve {
+                    label: "multipoles".into(),
+                    points: curves[3 + q].clone(),
+                    kind: CurveKind::Reference,
+                },
+                Curve {
+                    label: "Vugts (1968), measured".into(),
+                    points: measured
+                        .iter()
+                        .filter(|m| m.0 == q)
+                        .map(|m| (m.1, m.2))
+                        .collect(),
+                    kind: CurveKind::Measured,
+                },
+            ],
+        })
+        .collect();
+    Ok(Case {
+        id: "semicircle-vugts-experiments".into(),
+        title: "Semicircle: added mass, damping and radiated wave against model experiments".into(),
+        what: "The default close-fit solver on a 64-chord semicircle against Vugts' measured heave coefficients and radiated-wave amplitude, worst point of each band of K R = ω²R/g where the experiment resolves the quantity; the exact potential solution (multipoles) is drawn too.".into(),
+        source: "J. H. Vugts (1968), International Shipbuilding Progress 15 (167), 251–276, model experiments, as plotted from R. Castro's data files (2025, rodpcastro.github.io, post 6) and read back from that post's SVG figures (tests/data/semicircle_heave_vugts1968.csv states how).".into(),
+        tolerance_reason: "Experimental, not numerical: repeated runs differ by 3–4 %, and potential theory itself (the multipoles) deviates from the data by the same amounts (a runs up to 7 % above theory at high frequency, b 9–14 % above it beyond K R = 1.6 where it is a tenth of its peak and the model's viscous damping is no longer small, the measured waves up to 11 % below it). Outside the bands the data are dominated by what the experiment could not resolve (below K R = 0.18 the hydrodynamic force is a small difference from the hydrostatic one).".into(),
+        rows,
+        overlays,
     })
 }
 
@@ -356,12 +497,12 @@ fn section_case(
             Curve {
                 label: "close-fit, lid (engine)".into(),
                 points: e,
-                dashed: false,
+                kind: CurveKind::Engine,
             },
             Curve {
                 label: "multipoles (Ursell–Tasai)".into(),
                 points: r,
-                dashed: true,
+                kind: CurveKind::Reference,
             },
         ],
     };
@@ -452,17 +593,17 @@ fn springing_range_case(root: &Path) -> Result<Case, Error> {
                 Curve {
                     label: "b, close-fit / multipoles".into(),
                     points: ratio_b,
-                    dashed: false,
+                    kind: CurveKind::Engine,
                 },
                 Curve {
                     label: "|A_w|, close-fit / multipoles".into(),
                     points: ratio_a,
-                    dashed: false,
+                    kind: CurveKind::Engine,
                 },
                 Curve {
                     label: "1".into(),
                     points: one,
-                    dashed: true,
+                    kind: CurveKind::Reference,
                 },
             ],
         }],
@@ -569,12 +710,12 @@ fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
                 Curve {
                     label: "force summation".into(),
                     points: pts(false),
-                    dashed: false,
+                    kind: CurveKind::Engine,
                 },
                 Curve {
                     label: "mode displacement (6 flexible modes)".into(),
                     points: pts(true),
-                    dashed: true,
+                    kind: CurveKind::Reference,
                 },
             ],
         });
@@ -606,6 +747,7 @@ pub fn run(root: &Path) -> Result<Validation, Error> {
     let mut cases = vec![beam_case()?];
     cases.extend(section_cases()?);
     cases.push(rectangle_infinite_case()?);
+    cases.push(semicircle_experiments_case()?);
     cases.push(springing_range_case(root)?);
     cases.extend(great_lakes_cases(root)?);
     Ok(Validation {

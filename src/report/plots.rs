@@ -10,8 +10,8 @@ pub struct Series {
     pub label: String,
     /// (x, y) points; non-finite points are dropped.
     pub points: Vec<(f64, f64)>,
-    /// Dashed line.
-    pub dashed: bool,
+    /// How the points are drawn.
+    pub style: Style,
 }
 
 impl Series {
@@ -20,9 +20,20 @@ impl Series {
         Series {
             label: label.into(),
             points,
-            dashed: false,
+            style: Style::Solid,
         }
     }
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// A solid line.
+    Solid,
+    /// A dashed line.
+    Dashed,
+    /// A circle at each point, not joined.
+    Markers,
 }
 
 /// One panel: title, axis labels and lines.
@@ -132,16 +143,25 @@ fn draw_panel<DB: DrawingBackend>(
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
         let style = ShapeStyle::from(&colour).stroke_width(2);
-        let drawn = if s.dashed {
-            chart.draw_series(DashedLineSeries::new(points, 6, 4, style))
-        } else {
-            chart.draw_series(LineSeries::new(points, style))
+        let drawn = match s.style {
+            Style::Solid => chart.draw_series(LineSeries::new(points, style)),
+            Style::Dashed => chart.draw_series(DashedLineSeries::new(points, 6, 4, style)),
+            Style::Markers => chart.draw_series(
+                points
+                    .into_iter()
+                    .map(|p| Circle::new(p, 3, colour.stroke_width(1))),
+            ),
         }
         .map_err(|e| e.to_string())?;
         if !s.label.is_empty() {
-            drawn.label(&s.label).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-            });
+            let legend = drawn.label(&s.label);
+            if s.style == Style::Markers {
+                legend.legend(move |(x, y)| Circle::new((x + 9, y), 3, colour.stroke_width(1)));
+            } else {
+                legend.legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
+                });
+            }
         }
     }
     if panel.series.iter().any(|s| !s.label.is_empty()) {

@@ -2,7 +2,7 @@
 //! CSV tables and SVG plots — rendered in memory from an
 //! [`Assessment`], then written atomically by [`write_outputs`].
 
-use super::plots::{svg, Panel, PlotError, Series};
+use super::plots::{svg, Panel, PlotError, Series, Style};
 use super::Provenance;
 use crate::assessment::{Assessment, SPRINGING_BAND_START};
 use crate::response::ConditionResponse;
@@ -345,7 +345,7 @@ fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
         "mode displacement",
         pts(amp(&r.bending_moment(a.midship_cut, false))),
     );
-    bm_md.dashed = true;
+    bm_md.style = Style::Dashed;
     svg(
         &[
             panel(

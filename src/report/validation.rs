@@ -1,10 +1,10 @@
 //! `springing validate`: `validation.md` and one SVG overlay per plot of
 //! every case in [`crate::validation`].
 
-use super::plots::{svg, Panel, PlotError, Series};
+use super::plots::{svg, Panel, PlotError, Series, Style};
 use super::run::OutputFile;
 use crate::conventions::{CONVENTIONS, ENGINE_VERSION};
-use crate::validation::Validation;
+use crate::validation::{CurveKind, Validation};
 use std::fmt::Write;
 
 fn num(v: f64) -> String {
@@ -70,7 +70,11 @@ pub fn outputs(v: &Validation) -> Result<Vec<OutputFile>, PlotError> {
                     .map(|c| Series {
                         label: c.label.clone(),
                         points: c.points.clone(),
-                        dashed: c.dashed,
+                        style: match c.kind {
+                            CurveKind::Engine => Style::Solid,
+                            CurveKind::Reference => Style::Dashed,
+                            CurveKind::Measured => Style::Markers,
+                        },
                     })
                     .collect(),
             };
