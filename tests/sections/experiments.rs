@@ -51,12 +51,14 @@ fn measurements() -> Vec<Measurement> {
         .collect()
 }
 
-/// A quantity's band of K R and its tolerance on |computed/measured − 1|.
-struct Band {
-    quantity: &'static str,
-    kr: (f64, f64),
-    tolerance: f64,
-}
+/// Each quantity's band of K R and its tolerance on
+/// |computed/measured − 1| (the module doc says why).
+const BANDS: [(&str, (f64, f64), f64); 4] = [
+    ("added_mass", (0.18, 2.2), 0.08),
+    ("damping", (0.25, 1.6), 0.07),
+    ("damping", (1.6, 2.2), 0.15),
+    ("wave", (0.3, 1.3), 0.12),
+];
 
 #[test]
 fn semicircle_against_vugts_experiments() {
@@ -71,36 +73,14 @@ fn semicircle_against_vugts_experiments() {
         "wave" => wave,
         other => panic!("unknown quantity {other}"),
     };
-    let bands = [
-        Band {
-            quantity: "added_mass",
-            kr: (0.18, 2.2),
-            tolerance: 0.08,
-        },
-        Band {
-            quantity: "damping",
-            kr: (0.25, 1.6),
-            tolerance: 0.07,
-        },
-        Band {
-            quantity: "damping",
-            kr: (1.6, 2.2),
-            tolerance: 0.15,
-        },
-        Band {
-            quantity: "wave",
-            kr: (0.3, 1.3),
-            tolerance: 0.12,
-        },
-    ];
     let data = measurements();
     assert_eq!(data.len(), 78, "the table has 26 points per quantity");
-    for band in &bands {
+    for (quantity, band, tolerance) in BANDS {
         let (mut worst, mut square, mut count) = (0.0_f64, 0.0, 0);
         let mut worst_exact = 0.0_f64;
-        for m in data.iter().filter(|m| m.quantity == band.quantity) {
+        for m in data.iter().filter(|m| m.quantity == quantity) {
             let kr = m.w_hat * m.w_hat;
-            if kr < band.kr.0 || kr > band.kr.1 {
+            if kr < band.0 || kr > band.1 {
                 continue;
             }
             let omega = m.w_hat * (G / radius).sqrt();
@@ -109,31 +89,26 @@ fn semicircle_against_vugts_experiments() {
                 .expect("solves");
             let exact = heave_multipole(&form, omega, G, RHO, 32);
             let exact_wave = (exact.damping * omega.powi(3) / (RHO * G * G)).sqrt();
-            let computed = normalised(
-                band.quantity,
-                c.added_mass,
-                c.damping,
-                c.wave_amplitude_ratio,
-            );
-            let theory = normalised(band.quantity, exact.added_mass, exact.damping, exact_wave);
+            let computed = normalised(quantity, c.added_mass, c.damping, c.wave_amplitude_ratio);
+            let theory = normalised(quantity, exact.added_mass, exact.damping, exact_wave);
             let deviation = computed / m.value - 1.0;
             worst = worst.max(deviation.abs());
             worst_exact = worst_exact.max((theory / m.value - 1.0).abs());
             square += deviation * deviation;
             count += 1;
         }
-        assert!(count >= 4, "{}: only {count} points", band.quantity);
+        assert!(count >= 4, "{}: only {count} points", quantity);
         let rms = (square / count as f64).sqrt();
         eprintln!(
             "{} at K R {}…{}: {count} points, close-fit vs measured worst {worst:.2e}, rms {rms:.2e} (multipoles: worst {worst_exact:.2e})",
-            band.quantity, band.kr.0, band.kr.1
+            quantity, band.0, band.1
         );
         assert!(
-            worst <= band.tolerance,
+            worst <= tolerance,
             "{} at K R {:?}: {worst} > {}",
-            band.quantity,
-            band.kr,
-            band.tolerance
+            quantity,
+            band,
+            tolerance
         );
     }
 }
