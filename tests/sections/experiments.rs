@@ -11,11 +11,12 @@
 //!   difference between the measured force and the hydrostatic restoring
 //!   force (ρ g B per metre of heave), and the data scatter by 50 %.
 //! - b for 0.25 ≤ K R ≤ 1.6, and separately above 1.6 (to 2.2), where the
-//!   measured damping runs 9–14 % above theory (b is then a tenth of its
-//!   peak, and the model's viscous damping is no longer small against it).
-//! - the radiated wave for 0.3 ≤ K R ≤ 1.3: the measured waves fall up to
-//!   22 % below theory above that, as the probes see ever shorter, steeper
-//!   waves.
+//!   measured damping runs 9–14 % above theory (b has fallen to a quarter to
+//!   a third of its peak there, so any error of the measurement, or a
+//!   viscous part of the damping, weighs three to four times as much).
+//! - the radiated wave for 0.3 ≤ K R ≤ 1.3: above that the measured
+//!   waves fall up to 22 % below theory, and the points scatter by 10 %
+//!   from one frequency to the next.
 //!
 //! The same bands hold for the exact potential solution (the multipoles):
 //! the test prints both, so a failure can be told apart from a change in
