@@ -14,6 +14,7 @@ use crate::beam::DryModes;
 use crate::error::Error;
 use crate::sections::coefficients::SectionSolver;
 use crate::sections::conformal::{ConformalMap, SectionMap};
+use crate::sections::diffraction::beam_sea_heave_excitation;
 use crate::sections::geometry::SectionShape;
 use crate::sections::lewis::LewisForm;
 use crate::sections::multipole::heave_multipole;
@@ -308,11 +309,12 @@ fn rectangle_infinite_case() -> Result<Case, Error> {
 /// The bands of K R where Vugts' measurements resolve each quantity, and
 /// the tolerance on |engine/measured − 1| there (tests/sections/experiments.rs
 /// states why).
-const SEMICIRCLE_BANDS: [(&str, f64, f64, f64); 4] = [
+const SEMICIRCLE_BANDS: [(&str, f64, f64, f64); 5] = [
     ("added_mass", 0.18, 2.2, 0.08),
     ("damping", 0.25, 1.6, 0.07),
     ("damping", 1.6, 2.2, 0.15),
     ("wave", 0.3, 1.3, 0.12),
+    ("force", 0.15, 0.65, 0.06),
 ];
 
 /// The default close-fit solver on a semicircle (64 chords) against model
@@ -332,23 +334,37 @@ fn semicircle_experiments_case() -> Result<Case, Error> {
     let shape = SectionShape::new(form.contour(64));
     let solver = SectionSolver::default();
     let half_area = 0.5 * rho * std::f64::consts::PI * radius * radius;
-    // [a/(ρπR²/2), b/(ρπR²/2) √(R/g), |A_w|] by the engine and by the multipoles.
-    let both = |w_hat: f64| -> Result<[[f64; 3]; 2], Error> {
+    // [a/(ρπR²/2), b/(ρπR²/2) √(R/g), |A_w|, |f|/(ρgB)] by the engine and by
+    // the multipoles (their force by the far-field Haskind relation
+    // |f| = ρg|A_w|/k, exact for a symmetric section).
+    let both = |w_hat: f64| -> Result<[[f64; 4]; 2], Error> {
         let omega = w_hat * (g / radius).sqrt();
-        let c = solver.heave(&shape, Frequency::Finite(omega), g, rho)?;
+        let (k, f) = (omega * omega / g, Frequency::Finite(omega));
+        let c = solver.heave(&shape, f, g, rho)?;
+        let fine = solver.coarse_mesh(&shape, f, g).refined();
+        let e = beam_sea_heave_excitation(&shape, &fine, omega, g, rho)?;
         let m = heave_multipole(&form, omega, g, rho, 32);
-        let scale =
-            |a: f64, b: f64, wave: f64| [a / half_area, b / half_area * (radius / g).sqrt(), wave];
+        let m_wave = (m.damping * omega.powi(3) / (rho * g * g)).sqrt();
+        let restoring = rho * g * 2.0 * radius;
+        let scale = |a: f64, b: f64, wave: f64, force: f64| {
+            [
+                a / half_area,
+                b / half_area * (radius / g).sqrt(),
+                wave,
+                force / restoring,
+            ]
+        };
         Ok([
-            scale(c.added_mass, c.damping, c.wave_amplitude_ratio),
             scale(
-                m.added_mass,
-                m.damping,
-                (m.damping * omega.powi(3) / (rho * g * g)).sqrt(),
+                c.added_mass,
+                c.damping,
+                c.wave_amplitude_ratio,
+                (e.froude_krylov + e.diffraction_direct).norm(),
             ),
+            scale(m.added_mass, m.damping, m_wave, rho * g * m_wave / k),
         ])
     };
-    let quantities = ["added_mass", "damping", "wave"];
+    let quantities = ["added_mass", "damping", "wave", "force"];
     let measured: Vec<(usize, f64, f64)> = csv_rows(SEMICIRCLE_MEASURED)
         .iter()
         .filter_map(|r| {
@@ -381,20 +397,24 @@ fn semicircle_experiments_case() -> Result<Case, Error> {
         });
     }
     let curve_points = (0..=40).map(|i| 0.1 + 1.4 * i as f64 / 40.0);
-    let mut curves = [vec![], vec![], vec![], vec![], vec![], vec![]];
+    let mut curves: [Vec<(f64, f64)>; 8] = Default::default();
     for w_hat in curve_points {
         let [engine, exact] = both(w_hat)?;
-        for q in 0..3 {
+        for q in 0..4 {
             curves[q].push((w_hat, engine[q]));
-            curves[3 + q].push((w_hat, exact[q]));
+            curves[4 + q].push((w_hat, exact[q]));
         }
     }
     let labels = [
         ("Semicircle heave added mass", "a/(ρπR²/2) (-)"),
         ("Semicircle heave damping", "b/(ρπR²/2)·√(R/g) (-)"),
         ("Semicircle radiated wave", "|A_w|/heave amplitude (-)"),
+        (
+            "Semicircle beam-sea heave exciting force",
+            "|f|/(ρg·2R) per unit wave amplitude (-)",
+        ),
     ];
-    let overlays = (0..3)
+    let overlays = (0..4)
         .map(|q| Overlay {
             title: labels[q].0.into(),
             x_label: "ω√(R/g) (-)".into(),
@@ -424,10 +444,10 @@ fn semicircle_experiments_case() -> Result<Case, Error> {
         .collect();
     Ok(Case {
         id: "semicircle-vugts-experiments".into(),
-        title: "Semicircle: added mass, damping and radiated wave against model experiments".into(),
-        what: "The default close-fit solver on a 64-chord semicircle against Vugts' measured heave coefficients and radiated-wave amplitude, worst point of each band of K R = ω²R/g where the experiment resolves the quantity; the exact potential solution (multipoles) is drawn too.".into(),
-        source: "J. H. Vugts (1968), International Shipbuilding Progress 15 (167), 251–276, model experiments, as plotted from R. Castro's data files (2025, rodpcastro.github.io, post 6) and read back from that post's SVG figures (tests/data/semicircle_heave_vugts1968.csv states how).".into(),
-        tolerance_reason: "Experimental, not numerical: repeated runs differ by 3–4 %, and potential theory itself (the multipoles) deviates from the data by the same amounts (a runs up to 7 % above theory at high frequency, b 9–14 % above it beyond K R = 1.6, where it has fallen to a quarter to a third of its peak, the measured waves up to 11 % below it, and 22 % beyond K R = 1.3). Outside the bands the data are dominated by what the experiment could not resolve (below K R = 0.18 the hydrodynamic force is a small difference from the hydrostatic one).".into(),
+        title: "Semicircle: added mass, damping, radiated wave and exciting force against model experiments".into(),
+        what: "The default close-fit solver on a 64-chord semicircle against Vugts' measured heave coefficients, radiated-wave amplitude and beam-sea heave exciting force (direct diffraction), worst point of each band of K R = ω²R/g where the experiment resolves the quantity; the exact potential solution (multipoles) is drawn too.".into(),
+        source: "J. H. Vugts (1968), International Shipbuilding Progress 15 (167), 251–276, model experiments, as tabulated in R. Castro's public repository rodpcastro/rodpcastro.github.io (2025; the files are listed in tests/data/semicircle_heave_vugts1968.csv, with an independent read-back from his figures that agrees to 5.7e-5).".into(),
+        tolerance_reason: "Experimental, not numerical: repeated runs differ by 3–4 %, and potential theory itself (the multipoles) deviates from the data by the same amounts (a runs up to 7 % above theory at high frequency, b 9–14 % above it beyond K R = 1.6, where it has fallen to a quarter to a third of its peak, the measured waves up to 11 % below it, and 22 % beyond K R = 1.3; the force's last two points, at K R = 0.94, 23–28 % below it, where the engine, its Haskind route and the multipoles agree on 0.41 ρgB: drawn, not judged). Outside the bands the data are dominated by what the experiment could not resolve (below K R = 0.18 the hydrodynamic force is a small difference from the hydrostatic one).".into(),
         rows,
         overlays,
     })

@@ -17,6 +17,13 @@
 //! - the radiated wave for 0.3 ≤ K R ≤ 1.3: above that the measured
 //!   waves fall up to 22 % below theory, and the points scatter by 10 %
 //!   from one frequency to the next.
+//! - the beam-sea exciting force |f^FK + f^D| (direct diffraction) for
+//!   0.15 ≤ K R ≤ 0.65, eight points. The table's last two points, at
+//!   K R = 0.94, lie 23–28 % below potential theory (this solver, its
+//!   Haskind route and the far-field relation ρ g |A_w|/k on the
+//!   multipoles all give 0.41 ρ g B there against the measured 0.30–0.32,
+//!   where the neighbouring points agree to 4.5 %): they are printed, not
+//!   judged.
 //!
 //! The same bands hold for the exact potential solution (the multipoles):
 //! the test prints both, so a failure can be told apart from a change in
@@ -24,6 +31,7 @@
 
 use super::support::{semicircle, G, RHO};
 use springing::sections::coefficients::SectionSolver;
+use springing::sections::diffraction::beam_sea_heave_excitation;
 use springing::sections::multipole::heave_multipole;
 use springing::sections::radiation::Frequency;
 
@@ -54,11 +62,12 @@ fn measurements() -> Vec<Measurement> {
 
 /// Each quantity's band of K R and its tolerance on
 /// |computed/measured − 1| (the module doc says why).
-const BANDS: [(&str, (f64, f64), f64); 4] = [
+const BANDS: [(&str, (f64, f64), f64); 5] = [
     ("added_mass", (0.18, 2.2), 0.08),
     ("damping", (0.25, 1.6), 0.07),
     ("damping", (1.6, 2.2), 0.15),
     ("wave", (0.3, 1.3), 0.12),
+    ("force", (0.15, 0.65), 0.06),
 ];
 
 #[test]
@@ -67,15 +76,38 @@ fn semicircle_against_vugts_experiments() {
     let radius = 1.0;
     let solver = SectionSolver::default();
     let half_area = RHO * std::f64::consts::PI * radius * radius / 2.0;
-    // The three normalised quantities of the table, from a, b and |A_w|.
-    let normalised = |quantity: &str, a: f64, b: f64, wave: f64| match quantity {
-        "added_mass" => a / half_area,
-        "damping" => b / half_area * (radius / G).sqrt(),
-        "wave" => wave,
-        other => panic!("unknown quantity {other}"),
+    // The normalised quantities of the table at w_hat: the close-fit
+    // solver's and the exact potential solution's (multipoles; its force
+    // from the far-field Haskind relation |f| = ρ g |A_w| / k, exact for a
+    // symmetric section).
+    let values = |quantity: &str, w_hat: f64| -> (f64, f64) {
+        let omega = w_hat * (G / radius).sqrt();
+        let k = omega * omega / G;
+        let f = Frequency::Finite(omega);
+        let exact = heave_multipole(&form, omega, G, RHO, 32);
+        let exact_wave = (exact.damping * omega.powi(3) / (RHO * G * G)).sqrt();
+        let c = solver.heave(&shape, f, G, RHO).expect("solves");
+        let restoring = RHO * G * 2.0 * radius;
+        match quantity {
+            "added_mass" => (c.added_mass / half_area, exact.added_mass / half_area),
+            "damping" => {
+                let scale = (radius / G).sqrt() / half_area;
+                (c.damping * scale, exact.damping * scale)
+            }
+            "wave" => (c.wave_amplitude_ratio, exact_wave),
+            "force" => {
+                let fine = solver.coarse_mesh(&shape, f, G).refined();
+                let e = beam_sea_heave_excitation(&shape, &fine, omega, G, RHO).expect("solves");
+                (
+                    (e.froude_krylov + e.diffraction_direct).norm() / restoring,
+                    RHO * G * exact_wave / k / restoring,
+                )
+            }
+            other => panic!("unknown quantity {other}"),
+        }
     };
     let data = measurements();
-    assert_eq!(data.len(), 78, "the table has 26 points per quantity");
+    assert_eq!(data.len(), 88, "26 points per coefficient, 10 of the force");
     for (quantity, band, tolerance) in BANDS {
         let (mut worst, mut square, mut count) = (0.0_f64, 0.0, 0);
         let mut worst_exact = 0.0_f64;
@@ -84,14 +116,7 @@ fn semicircle_against_vugts_experiments() {
             if kr < band.0 || kr > band.1 {
                 continue;
             }
-            let omega = m.w_hat * (G / radius).sqrt();
-            let c = solver
-                .heave(&shape, Frequency::Finite(omega), G, RHO)
-                .expect("solves");
-            let exact = heave_multipole(&form, omega, G, RHO, 32);
-            let exact_wave = (exact.damping * omega.powi(3) / (RHO * G * G)).sqrt();
-            let computed = normalised(quantity, c.added_mass, c.damping, c.wave_amplitude_ratio);
-            let theory = normalised(quantity, exact.added_mass, exact.damping, exact_wave);
+            let (computed, theory) = values(quantity, m.w_hat);
             let deviation = computed / m.value - 1.0;
             worst = worst.max(deviation.abs());
             worst_exact = worst_exact.max((theory / m.value - 1.0).abs());
@@ -104,6 +129,19 @@ fn semicircle_against_vugts_experiments() {
             "{} at K R {}…{}: {count} points, close-fit vs measured worst {worst:.2e}, rms {rms:.2e} (multipoles: worst {worst_exact:.2e})",
             quantity, band.0, band.1
         );
+        for m in data
+            .iter()
+            .filter(|m| m.quantity == quantity && quantity == "force")
+        {
+            let kr = m.w_hat * m.w_hat;
+            if kr > band.1 {
+                let (computed, theory) = values(quantity, m.w_hat);
+                eprintln!(
+                    "  force at K R {kr:.3} (not judged): measured {:.4}, close-fit {computed:.4}, multipoles {theory:.4}",
+                    m.value
+                );
+            }
+        }
         assert!(
             worst <= tolerance,
             "{} at K R {:?}: {worst} > {}",
