@@ -131,6 +131,7 @@ impl SectionShape {
                 },
                 lid,
             )
+            .collect()
         } else {
             Vec::new()
         };
@@ -142,7 +143,13 @@ impl SectionMesh {
     /// Every panel split in two at its midpoint (the nested fine mesh of a
     /// Richardson pair).
     pub fn refined(&self) -> SectionMesh {
-        let halve = |v: &[Panel]| v.iter().flat_map(|p| split(*p, 2)).collect();
+        let halve = |v: &[Panel]| {
+            let mut halves = Vec::with_capacity(2 * v.len());
+            for p in v {
+                halves.extend(split(*p, 2));
+            }
+            halves
+        };
         SectionMesh {
             body: halve(&self.body),
             lid: halve(&self.lid),
@@ -150,17 +157,16 @@ impl SectionMesh {
     }
 }
 
-fn split(p: Panel, k: usize) -> Vec<Panel> {
-    (0..k)
-        .map(|i| Panel {
-            a: p.point(i as f64 / k as f64),
-            b: if i + 1 == k {
-                p.b
-            } else {
-                p.point((i + 1) as f64 / k as f64)
-            },
-        })
-        .collect()
+/// Panel `p` cut into `k` equal panels (the last one ends exactly at p.b).
+fn split(p: Panel, k: usize) -> impl Iterator<Item = Panel> {
+    (0..k).map(move |i| Panel {
+        a: p.point(i as f64 / k as f64),
+        b: if i + 1 == k {
+            p.b
+        } else {
+            p.point((i + 1) as f64 / k as f64)
+        },
+    })
 }
 
 #[cfg(test)]
