@@ -427,7 +427,7 @@ fn semicircle_experiments_case() -> Result<Case, Error> {
                 },
                 Curve {
                     label: "multipoles".into(),
-                    points: curves[3 + q].clone(),
+                    points: curves[4 + q].clone(),
                     kind: CurveKind::Reference,
                 },
                 Curve {
