@@ -55,15 +55,47 @@ impl Row {
     }
 }
 
+/// The (x, y) points of a curve.
+type Points = Vec<(f64, f64)>;
+
 /// A curve of an overlay plot.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     /// Legend.
     pub label: String,
     /// Points.
-    pub points: Vec<(f64, f64)>,
+    pub points: Points,
     /// What the curve is (how it is drawn).
     pub kind: CurveKind,
+}
+
+impl Curve {
+    /// A curve computed by the engine.
+    pub fn engine(label: &str, points: Points) -> Curve {
+        Curve {
+            label: label.into(),
+            points,
+            kind: CurveKind::Engine,
+        }
+    }
+
+    /// A reference solution or table.
+    pub fn reference(label: &str, points: Points) -> Curve {
+        Curve {
+            label: label.into(),
+            points,
+            kind: CurveKind::Reference,
+        }
+    }
+
+    /// Measured points.
+    pub fn measured(label: &str, points: Points) -> Curve {
+        Curve {
+            label: label.into(),
+            points,
+            kind: CurveKind::Measured,
+        }
+    }
 }
 
 /// What a curve of an overlay shows.
@@ -134,6 +166,17 @@ pub struct Validation {
     pub missing: Vec<Missing>,
 }
 
+/// The `file` of errors about the built-in validation inputs.
+const BUILT_IN: &str = "validation (built in)";
+
+/// A shape or map of a validation case that could not be fitted.
+fn not_a_map(file: impl Into<std::path::PathBuf>, what: &str, value: f64) -> crate::InputError {
+    crate::InputError::Invalid {
+        file: file.into(),
+        errors: vec![crate::FieldError::new(what, value, "a valid conformal map")],
+    }
+}
+
 fn csv_rows(text: &str) -> Vec<Vec<String>> {
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
@@ -184,8 +227,8 @@ fn beam_case() -> Result<Case, Error> {
             x_label: "nodes of the mode (-)".into(),
             y_label: "omega (rad/s)".into(),
             curves: vec![
-                Curve { label: "engine".into(), points: engine, kind: CurveKind::Engine },
-                Curve { label: "Blevins (exact)".into(), points: exact, kind: CurveKind::Reference },
+                Curve::engine("engine", engine),
+                Curve::reference("Blevins (exact)", exact),
             ],
         }],
     })
@@ -195,10 +238,7 @@ fn beam_case() -> Result<Case, Error> {
 /// two Lewis forms (the multipoles on the exact map) and two rectangles
 /// (the multipoles on a 16-parameter close-fit map, Porter 1960's route).
 fn section_cases() -> Result<Vec<Case>, Error> {
-    let invalid = |what: &str, value: f64| crate::InputError::Invalid {
-        file: "validation (built in)".into(),
-        errors: vec![crate::FieldError::new(what, value, "a valid conformal map")],
-    };
+    let invalid = |what: &str, value: f64| not_a_map(BUILT_IN, what, value);
     let lewis_source = "No published table could be retrieved in this workplace (Frank 1967, Vugts 1968, Porter's values): the reference is the engine's independent Ursell–Tasai multipole solver (src/sections/multipole.rs, 32 multipoles, converged to 1e-5), a different method on the exact conformal map; a(∞) of the semicircle is analytic.";
     let rectangle_source = "Vugts' (1968) rectangle tables could not be retrieved here; the reference reproduces the method behind them (Porter 1960): Ursell–Tasai multipoles (48) on a 16-parameter close-fit conformal map of the rectangle (src/sections/conformal.rs), whose rounded corners stay within 0.15 % of B of the rectangle. The engine solves the true rectangle.";
     let mut cases = Vec::new();
@@ -299,22 +339,47 @@ fn rectangle_infinite_case() -> Result<Case, Error> {
             x_label: "log10 a/b = log10 B/(2T) (-)".into(),
             y_label: "C_A (-)".into(),
             curves: vec![
-                Curve { label: "engine".into(), points: engine, kind: CurveKind::Engine },
-                Curve { label: "DNV-RP-C205 Table A-1".into(), points: table, kind: CurveKind::Reference },
+                Curve::engine("engine", engine),
+                Curve::reference("DNV-RP-C205 Table A-1", table),
             ],
         }],
     })
 }
 
-/// The bands of K R where Vugts' measurements resolve each quantity, and
-/// the tolerance on |engine/measured − 1| there (tests/sections/experiments.rs
-/// states why).
-const SEMICIRCLE_BANDS: [(&str, f64, f64, f64); 5] = [
-    ("added_mass", 0.18, 2.2, 0.08),
-    ("damping", 0.25, 1.6, 0.07),
-    ("damping", 1.6, 2.2, 0.15),
-    ("wave", 0.3, 1.3, 0.12),
-    ("force", 0.15, 0.65, 0.06),
+/// The quantities of Vugts' table: its name, and the title and y label of
+/// their plot.
+const SEMICIRCLE_QUANTITIES: [(&str, &str, &str); 4] = [
+    (
+        "added_mass",
+        "Semicircle heave added mass",
+        "a/(ρπR²/2) (-)",
+    ),
+    (
+        "damping",
+        "Semicircle heave damping",
+        "b/(ρπR²/2)·√(R/g) (-)",
+    ),
+    (
+        "wave",
+        "Semicircle radiated wave",
+        "|A_w|/heave amplitude (-)",
+    ),
+    (
+        "force",
+        "Semicircle beam-sea heave exciting force",
+        "|f|/(ρg·2R) per unit wave amplitude (-)",
+    ),
+];
+
+/// The bands of K R where Vugts' measurements resolve each quantity (an
+/// index of [`SEMICIRCLE_QUANTITIES`]), and the tolerance on
+/// |engine/measured − 1| there (tests/sections/experiments.rs states why).
+const SEMICIRCLE_BANDS: [(usize, f64, f64, f64); 5] = [
+    (0, 0.18, 2.2, 0.08),
+    (1, 0.25, 1.6, 0.07),
+    (1, 1.6, 2.2, 0.15),
+    (2, 0.3, 1.3, 0.12),
+    (3, 0.15, 0.65, 0.06),
 ];
 
 /// The default close-fit solver on a semicircle (64 chords) against model
@@ -322,73 +387,66 @@ const SEMICIRCLE_BANDS: [(&str, f64, f64, f64); 5] = [
 fn semicircle_experiments_case() -> Result<Case, Error> {
     let (g, rho, radius) = (9.81, 1000.0, 1.0);
     let sigma = std::f64::consts::FRAC_PI_4;
-    let form =
-        LewisForm::fit(2.0 * radius, radius, sigma).ok_or_else(|| crate::InputError::Invalid {
-            file: "validation (built in)".into(),
-            errors: vec![crate::FieldError::new(
-                "lewis form",
-                sigma,
-                "a valid conformal map",
-            )],
-        })?;
+    let form = LewisForm::fit(2.0 * radius, radius, sigma)
+        .ok_or_else(|| not_a_map(BUILT_IN, "lewis form", sigma))?;
     let shape = SectionShape::new(form.contour(64));
     let solver = SectionSolver::default();
     let half_area = 0.5 * rho * std::f64::consts::PI * radius * radius;
-    // [a/(ρπR²/2), b/(ρπR²/2) √(R/g), |A_w|, |f|/(ρgB)] by the engine and by
-    // the multipoles (their force by the far-field Haskind relation
-    // |f| = ρg|A_w|/k, exact for a symmetric section).
-    let both = |w_hat: f64| -> Result<[[f64; 4]; 2], Error> {
-        let omega = w_hat * (g / radius).sqrt();
-        let (k, f) = (omega * omega / g, Frequency::Finite(omega));
+    let restoring = rho * g * 2.0 * radius;
+    let omega = |w_hat: f64| w_hat * (g / radius).sqrt();
+    // [a/(ρπR²/2), b/(ρπR²/2) √(R/g), |A_w|, |f|/(ρgB)] from a, b, |A_w|, |f|.
+    let scale = |a: f64, b: f64, wave: f64, force: f64| {
+        [
+            a / half_area,
+            b / half_area * (radius / g).sqrt(),
+            wave,
+            force / restoring,
+        ]
+    };
+    let engine = |w_hat: f64| -> Result<[f64; 4], Error> {
+        let (w, f) = (omega(w_hat), Frequency::Finite(omega(w_hat)));
         let c = solver.heave(&shape, f, g, rho)?;
         let fine = solver.coarse_mesh(&shape, f, g).refined();
-        let e = beam_sea_heave_excitation(&shape, &fine, omega, g, rho)?;
-        let m = heave_multipole(&form, omega, g, rho, 32);
-        let m_wave = (m.damping * omega.powi(3) / (rho * g * g)).sqrt();
-        let restoring = rho * g * 2.0 * radius;
-        let scale = |a: f64, b: f64, wave: f64, force: f64| {
-            [
-                a / half_area,
-                b / half_area * (radius / g).sqrt(),
-                wave,
-                force / restoring,
-            ]
-        };
-        Ok([
-            scale(
-                c.added_mass,
-                c.damping,
-                c.wave_amplitude_ratio,
-                (e.froude_krylov + e.diffraction_direct).norm(),
-            ),
-            scale(m.added_mass, m.damping, m_wave, rho * g * m_wave / k),
-        ])
+        let e = beam_sea_heave_excitation(&shape, &fine, w, g, rho)?;
+        let force = (e.froude_krylov + e.diffraction_direct).norm();
+        Ok(scale(
+            c.added_mass,
+            c.damping,
+            c.wave_amplitude_ratio,
+            force,
+        ))
     };
-    let quantities = ["added_mass", "damping", "wave", "force"];
+    // The multipoles; their force by the far-field Haskind relation
+    // |f| = ρg|A_w|/k, exact for a symmetric section.
+    let exact = |w_hat: f64| {
+        let w = omega(w_hat);
+        let m = heave_multipole(&form, w, g, rho, 32);
+        let wave = (m.damping * w.powi(3) / (rho * g * g)).sqrt();
+        scale(m.added_mass, m.damping, wave, rho * g * wave / (w * w / g))
+    };
     let measured: Vec<(usize, f64, f64)> = csv_rows(SEMICIRCLE_MEASURED)
         .iter()
         .filter_map(|r| {
-            let q = quantities.iter().position(|q| *q == r[0])?;
+            let q = SEMICIRCLE_QUANTITIES.iter().position(|q| q.0 == r[0])?;
             Some((q, r[1].parse().ok()?, r[2].parse().ok()?))
         })
         .collect();
     let mut rows = Vec::new();
-    for (quantity, lo, hi, tolerance) in SEMICIRCLE_BANDS {
-        let q = quantities.iter().position(|n| *n == quantity).unwrap_or(0);
+    for (q, lo, hi, tolerance) in SEMICIRCLE_BANDS {
         let (mut worst, mut at) = (0.0_f64, (f64::NAN, f64::NAN, f64::NAN));
         for &(_, w_hat, value) in measured
             .iter()
             .filter(|(k, w, _)| *k == q && (lo..=hi).contains(&(w * w)))
         {
-            let engine = both(w_hat)?[0][q];
-            if rel(engine, value) >= worst {
-                (worst, at) = (rel(engine, value), (w_hat, engine, value));
+            let computed = engine(w_hat)?[q];
+            if rel(computed, value) >= worst {
+                (worst, at) = (rel(computed, value), (w_hat, computed, value));
             }
         }
         rows.push(Row {
             quantity: format!(
-                "{quantity}, worst of K R {lo}…{hi} (at ω√(R/g) = {:.3})",
-                at.0
+                "{}, worst of K R {lo}…{hi} (at ω√(R/g) = {:.3})",
+                SEMICIRCLE_QUANTITIES[q].0, at.0
             ),
             engine: at.1,
             reference: at.2,
@@ -396,49 +454,33 @@ fn semicircle_experiments_case() -> Result<Case, Error> {
             tolerance,
         });
     }
-    let curve_points = (0..=40).map(|i| 0.1 + 1.4 * i as f64 / 40.0);
-    let mut curves: [Vec<(f64, f64)>; 8] = Default::default();
-    for w_hat in curve_points {
-        let [engine, exact] = both(w_hat)?;
+    let (mut computed, mut theory): ([Points; 4], [Points; 4]) = Default::default();
+    for w_hat in (0..=40).map(|i| 0.1 + 1.4 * i as f64 / 40.0) {
+        let (e, m) = (engine(w_hat)?, exact(w_hat));
         for q in 0..4 {
-            curves[q].push((w_hat, engine[q]));
-            curves[4 + q].push((w_hat, exact[q]));
+            computed[q].push((w_hat, e[q]));
+            theory[q].push((w_hat, m[q]));
         }
     }
-    let labels = [
-        ("Semicircle heave added mass", "a/(ρπR²/2) (-)"),
-        ("Semicircle heave damping", "b/(ρπR²/2)·√(R/g) (-)"),
-        ("Semicircle radiated wave", "|A_w|/heave amplitude (-)"),
-        (
-            "Semicircle beam-sea heave exciting force",
-            "|f|/(ρg·2R) per unit wave amplitude (-)",
-        ),
-    ];
-    let overlays = (0..4)
-        .map(|q| Overlay {
-            title: labels[q].0.into(),
+    let overlays = SEMICIRCLE_QUANTITIES
+        .iter()
+        .zip(computed.into_iter().zip(theory))
+        .enumerate()
+        .map(|(q, (&(_, title, y_label), (computed, theory)))| Overlay {
+            title: title.into(),
             x_label: "ω√(R/g) (-)".into(),
-            y_label: labels[q].1.into(),
+            y_label: y_label.into(),
             curves: vec![
-                Curve {
-                    label: "engine".into(),
-                    points: curves[q].clone(),
-                    kind: CurveKind::Engine,
-                },
-                Curve {
-                    label: "multipoles".into(),
-                    points: curves[4 + q].clone(),
-                    kind: CurveKind::Reference,
-                },
-                Curve {
-                    label: "Vugts (1968), measured".into(),
-                    points: measured
+                Curve::engine("engine", computed),
+                Curve::reference("multipoles", theory),
+                Curve::measured(
+                    "Vugts (1968), measured",
+                    measured
                         .iter()
                         .filter(|m| m.0 == q)
                         .map(|m| (m.1, m.2))
                         .collect(),
-                    kind: CurveKind::Measured,
-                },
+                ),
             ],
         })
         .collect();
@@ -514,16 +556,8 @@ fn section_case(
         x_label: "omega² B/(2g) (-)".into(),
         y_label: y.into(),
         curves: vec![
-            Curve {
-                label: "close-fit, lid (engine)".into(),
-                points: e,
-                kind: CurveKind::Engine,
-            },
-            Curve {
-                label: "multipoles (Ursell–Tasai)".into(),
-                points: r,
-                kind: CurveKind::Reference,
-            },
+            Curve::engine("close-fit, lid (engine)", e),
+            Curve::reference("multipoles (Ursell–Tasai)", r),
         ],
     };
     Ok(Case {
@@ -549,10 +583,7 @@ fn springing_range_case(root: &Path) -> Result<Case, Error> {
     let file = root.join("ships").join("great-lakes-1000ft.toml");
     let ship = Ship::from_file(&file)?;
     let hull = ship.hull_or_error()?;
-    let invalid = |what: &str, value: f64| crate::InputError::Invalid {
-        file: file.clone(),
-        errors: vec![crate::FieldError::new(what, value, "a valid conformal map")],
-    };
+    let invalid = |what: &str, value: f64| not_a_map(&file, what, value);
     let station = hull
         .stations
         .iter()
@@ -610,21 +641,9 @@ fn springing_range_case(root: &Path) -> Result<Case, Error> {
             x_label: "omega² B/(2g) (-)".into(),
             y_label: "ratio (-)".into(),
             curves: vec![
-                Curve {
-                    label: "b, close-fit / multipoles".into(),
-                    points: ratio_b,
-                    kind: CurveKind::Engine,
-                },
-                Curve {
-                    label: "|A_w|, close-fit / multipoles".into(),
-                    points: ratio_a,
-                    kind: CurveKind::Engine,
-                },
-                Curve {
-                    label: "1".into(),
-                    points: one,
-                    kind: CurveKind::Reference,
-                },
+                Curve::engine("b, close-fit / multipoles", ratio_b),
+                Curve::engine("|A_w|, close-fit / multipoles", ratio_a),
+                Curve::reference("1", one),
             ],
         }],
     })
@@ -727,16 +746,8 @@ fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
             x_label: "encounter frequency omega_e (rad/s)".into(),
             y_label: "|M| (MN m per m)".into(),
             curves: vec![
-                Curve {
-                    label: "force summation".into(),
-                    points: pts(false),
-                    kind: CurveKind::Engine,
-                },
-                Curve {
-                    label: "mode displacement (6 flexible modes)".into(),
-                    points: pts(true),
-                    kind: CurveKind::Reference,
-                },
+                Curve::engine("force summation", pts(false)),
+                Curve::reference("mode displacement (6 flexible modes)", pts(true)),
             ],
         });
     }
