@@ -36,9 +36,58 @@ pub const GAUSS8: [(f64, f64); 8] = [
     (0.980_144_928_248_768_1, 0.050_614_268_145_188_1),
 ];
 
+/// The n-point Gauss–Legendre rule on [0, 1] (nodes ascending, weights
+/// summing to 1), exact for polynomials of degree ≤ 2n − 1: Newton's
+/// method on the Legendre polynomial P_n from Tricomi's estimate of each
+/// root, to machine precision.
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut rule = Vec::with_capacity(n);
+    for i in 0..n {
+        // The i-th root of P_n on [−1, 1], descending.
+        let theta = std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5);
+        let mut x = theta.cos();
+        let mut derivative = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for m in 2..=n {
+                let p2 = ((2 * m - 1) as f64 * x * p1 - (m - 1) as f64 * p0) / m as f64;
+                (p0, p1) = (p1, p2);
+            }
+            let pn = if n == 0 { 1.0 } else { p1 };
+            let pn_minus = if n == 0 { 0.0 } else { p0 };
+            derivative = n as f64 * (x * pn - pn_minus) / (x * x - 1.0);
+            let step = pn / derivative;
+            x -= step;
+            if step.abs() < 1e-16 {
+                break;
+            }
+        }
+        let weight = 2.0 / ((1.0 - x * x) * derivative * derivative);
+        rule.push((0.5 * (1.0 - x), 0.5 * weight));
+    }
+    rule
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn computed_rules_integrate_their_degree_exactly_and_match_the_tables() {
+        for n in [1, 2, 5, 8, 12, 16, 24] {
+            let rule = gauss_legendre(n);
+            for p in 0..2 * n {
+                let sum: f64 = rule.iter().map(|(x, w)| w * x.powi(p as i32)).sum();
+                assert!(
+                    (sum - 1.0 / (p as f64 + 1.0)).abs() < 2e-15,
+                    "n {n} degree {p}"
+                );
+            }
+        }
+        for ((x, w), (tx, tw)) in gauss_legendre(8).iter().zip(GAUSS8) {
+            assert!((x - tx).abs() < 1e-15 && (w - tw).abs() < 1e-15);
+        }
+    }
 
     #[test]
     fn rules_integrate_their_degree_exactly() {

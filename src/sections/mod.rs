@@ -32,6 +32,7 @@ pub mod conformal;
 pub mod diffraction;
 pub mod e1;
 pub(crate) mod e1_table;
+pub mod finite_depth;
 pub mod froude_krylov;
 pub mod geometry;
 pub(crate) mod green;

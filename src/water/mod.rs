@@ -3,12 +3,11 @@
 //! relation k(ω), the wavelength, the depth factor of the incident
 //! potential, the encounter frequency and its inversion.
 //!
-//! The engine is deep-water only for now (h = ∞): ω² = g k, the depth
-//! factor cosh k(z + h)/cosh kh → e^{kz}, and the encounter frequency
-//! ω_e = ω₀ − k(ω₀) U cos β is quadratic in ω₀. Every stage computes
-//! wave numbers here and nowhere else, so that finite depth
-//! (ω² = g k tanh kh) changes one type. The finite-depth relation itself
-//! is solved in [`dispersion`], ready for that stage.
+//! In deep water (h = ∞) ω² = g k, the depth factor cosh k(z + h)/cosh kh
+//! is e^{kz}, and the encounter frequency ω_e = ω₀ − k(ω₀) U cos β is
+//! quadratic in ω₀. In water of finite depth ω² = g k tanh kh, solved in
+//! [`dispersion`]. Every stage computes wave numbers here and nowhere
+//! else, so that the depth is one field of one type.
 
 pub mod dispersion;
 
@@ -17,6 +16,18 @@ pub mod dispersion;
 pub enum Depth {
     /// Infinitely deep.
     Infinite,
+    /// Finite depth h, m (> 0).
+    Finite(f64),
+}
+
+impl Depth {
+    /// h in metres, None in deep water.
+    pub fn metres(&self) -> Option<f64> {
+        match self {
+            Depth::Infinite => None,
+            Depth::Finite(h) => Some(*h),
+        }
+    }
 }
 
 /// Density, gravity and depth.
@@ -41,16 +52,22 @@ impl Water {
         }
     }
 
+    /// Water of depth `depth` (m; infinite for deep water).
+    pub fn with_depth(self, depth: Depth) -> Water {
+        Water { depth, ..self }
+    }
+
     /// True for infinitely deep water.
     pub fn is_deep(&self) -> bool {
         matches!(self.depth, Depth::Infinite)
     }
 
     /// The wave number k of a wave of circular frequency ω (rad/s), 1/m:
-    /// the root of ω² = g k (deep water).
+    /// the root of ω² = g k tanh kh (ω² = g k in deep water).
     pub fn wave_number(&self, omega: f64) -> f64 {
         match self.depth {
             Depth::Infinite => omega * omega / self.gravity,
+            Depth::Finite(h) => dispersion::wave_number(omega, self.gravity, h),
         }
     }
 
@@ -58,6 +75,7 @@ impl Water {
     pub fn wave_frequency(&self, wave_number: f64) -> f64 {
         match self.depth {
             Depth::Infinite => (self.gravity * wave_number).sqrt(),
+            Depth::Finite(h) => dispersion::wave_frequency(wave_number, self.gravity, h),
         }
     }
 
@@ -76,6 +94,7 @@ impl Water {
     pub fn depth_factor(&self, wave_number: f64, z: f64) -> f64 {
         match self.depth {
             Depth::Infinite => (wave_number * z).exp(),
+            Depth::Finite(h) => dispersion::depth_factor(wave_number, z, h),
         }
     }
 
@@ -86,16 +105,23 @@ impl Water {
 
     /// Every wave frequency ω₀ > 0 with |ω_e(ω₀)| = `omega_encounter`
     /// (> 0), sorted: in deep water the positive roots of
-    /// c ω₀² − ω₀ ± ω_e = 0, c = U cos β / g.
+    /// c ω₀² − ω₀ ± ω_e = 0, c = U cos β / g; in finite depth by
+    /// [`dispersion::wave_frequencies_for_encounter`].
     pub fn wave_frequencies_for_encounter(
         &self,
         omega_encounter: f64,
         speed: f64,
         heading: f64,
     ) -> Vec<f64> {
-        let c = match self.depth {
-            Depth::Infinite => speed * heading.cos() / self.gravity,
-        };
+        if let Depth::Finite(h) = self.depth {
+            return dispersion::wave_frequencies_for_encounter(
+                omega_encounter,
+                speed * heading.cos(),
+                self.gravity,
+                h,
+            );
+        }
+        let c = speed * heading.cos() / self.gravity;
         let mut roots = Vec::new();
         if c.abs() < 1e-14 {
             roots.push(omega_encounter);

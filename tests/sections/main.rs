@@ -5,6 +5,7 @@ mod support;
 mod diffraction;
 mod e1;
 mod experiments;
+mod finite_depth_source;
 mod high_frequency;
 mod hull;
 mod irregular;

@@ -1,0 +1,429 @@
+//! The two-dimensional pulsating source in water of finite depth h
+//! (docs/theory.md §4.7; John 1950; Wehausen & Laitone 1960 §13), for time
+//! dependence e^{+iωt}, as the deep-water source of the same K = ω²/g plus
+//! the bottom's image and a smooth remainder:
+//!
+//! ```text
+//! G_h(P, Q) = G_∞(P, Q; K) + ln r_b + D(P, Q),
+//! ```
+//!
+//! r_b the distance from P to the image of Q in the bottom z = −h. With
+//! X = y − y_Q, Y = z + z_Q, k₀ tanh k₀h = K, F(k) = e^{−kh}(K + k) /
+//! [k (K cosh kh − k sinh kh)] and N₀ = 4π cosh²k₀h / (2k₀h + sinh 2k₀h):
+//!
+//! ```text
+//! Re D = PV∫₀^∞ { 2F(k) cosh k(z+h) cosh k(z_Q+h) cos kX
+//!               + e^{kY} [2/(k − K) − 1/k] cos kX − e^{−k}/k } dk
+//! Im G_h = N₀ f(z) f(z_Q) cos k₀X,      f(z) = cosh k₀(z+h) / cosh k₀h
+//! ```
+//!
+//! from G_h = ln r + ln r_b + ∫₀^∞ [2F cosh k(z+h) cosh k(z_Q+h) cos kX −
+//! 2e^{−k}/k] dk (the bottom condition holds term by term, the free-surface
+//! condition K G − G_z = 0 fixes F, the contour passes above the pole k₀
+//! for outgoing waves) and ln r = ∫₀^∞ (e^{−k} − e^{−k|z−z_Q|} cos kX)/k dk.
+//! The integrand of D is regular at k = 0 (the 1/k terms cancel), and at
+//! large k the free-surface images of G_h and G_∞ cancel: it decays like
+//! e^{−k(2h − |z − z_Q|)}. D is therefore smooth wherever P and Q are in
+//! the fluid; its singularities (the further images) are at least a
+//! keel clearance away. Far away G_h → N₀ f(z) f(z_Q) i e^{−ik₀|X|}, the
+//! propagating term of John's eigenfunction series, against which the
+//! tests check it.
+//!
+//! **Quadrature.** The poles at K and k₀ are subtracted: with ρ_p the
+//! residue of the integrand at p (ρ_K = 2e^{KY} cos KX, ρ_{k₀} =
+//! −(N₀/π) f(z) f(z_Q) cos k₀X) and L = 2k₀,
+//!
+//! ```text
+//! PV∫₀^∞ g dk = Σ_m w_m g(k_m) + Σ_p ρ_p c_p,
+//! c_p = ln(|L − p|/p) − Σ_{k_m < L} w_m/(k_m − p),
+//! ```
+//!
+//! on composite 16-point Gauss–Legendre pieces with breakpoints at 0, K,
+//! k₀, L (K and k₀ replaced by their midpoint when they nearly coincide): the pieces are at most 14/X_max long (X_max the largest
+//! horizontal distance, the cos kX oscillation) and 2.5/h (the poles of F
+//! at ±i k_n, k₁ > π/2h), and run to 38/(2h − Δ_max) (the decay, Δ_max
+//! the largest vertical distance); a piece starting at k is at most
+//! k + k₀ long (F's pole at −k₀). When e^{−k₀(2h − Δ_max)} < e^{−45} the
+//! poles lie where the integrand is negligible and are not subtracted.
+//! Every term is a product of a function of P and one of Q, so the
+//! influence of a panel is a sum over the nodes of closed-form panel
+//! moments ∫ cosh k(z_Q+h) cos k y_Q ds and ∫ e^{k z_Q} cos k y_Q ds
+//! ([`DepthCorrection::influence_matrix`]).
+//!
+//! At ω = ∞ (φ = 0 on z = 0, K → ∞) F → e^{−kh}/(k cosh kh), the
+//! bracket 2/(k − K) − 1/k → −1/k, G_∞ = ln r − ln r₂ and there are no
+//! poles or imaginary part.
+
+use super::e1::exp_e1;
+use super::panel::Panel;
+use crate::quadrature::gauss_legendre;
+use crate::simd::exp_mean;
+use crate::water::dispersion;
+use faer::Mat;
+use num_complex::Complex64;
+
+/// Points per Gauss–Legendre piece of the wave-number integral.
+const POINTS_PER_PIECE: usize = 16;
+
+/// The horizontal and vertical extent the kernel must serve: every
+/// |y − y_Q| (with the centreplane mirror, |y + y_Q|) up to
+/// `horizontal`, every |z − z_Q| up to `vertical` (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reach {
+    /// X_max, m.
+    pub horizontal: f64,
+    /// Δ_max, m (< h).
+    pub vertical: f64,
+}
+
+impl Reach {
+    /// The reach of a set of panels and their centreplane mirrors.
+    pub fn of_panels(panels: &[&Panel]) -> Reach {
+        let (mut y, mut z) = (0.0_f64, 0.0_f64);
+        for p in panels {
+            for v in [p.a, p.b] {
+                y = y.max(v[0].abs());
+                z = z.max(-v[1]);
+            }
+        }
+        Reach {
+            horizontal: (2.0 * y).max(1e-9),
+            vertical: z,
+        }
+    }
+}
+
+/// One node of the wave-number quadrature with its three weights.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    k: f64,
+    /// The quadrature weight w.
+    weight: f64,
+    /// w · 2F(k): the term in cosh k(z+h) cosh k(z_Q+h).
+    bottom: f64,
+    /// w · [2/(k − K) − 1/k]: the term in e^{k(z + z_Q)}.
+    surface: f64,
+    /// −w e^{−k}/k: the constant term.
+    constant: f64,
+}
+
+/// The finite-depth part ln r_b + D of the source at one frequency and
+/// depth, and its propagating wave (module doc).
+#[derive(Debug, Clone)]
+pub struct DepthCorrection {
+    depth: f64,
+    /// K = ω²/g; None at ω = ∞.
+    k_deep: Option<f64>,
+    /// k₀.
+    k0: Option<f64>,
+    nodes: Vec<Node>,
+    /// c_K and c_{k₀} when the poles are subtracted.
+    poles: Option<[f64; 2]>,
+    /// N₀ (0 at ω = ∞).
+    propagating: f64,
+    /// The constant term's integral beyond the last node, −E₁(k_end).
+    constant_tail: f64,
+}
+
+impl DepthCorrection {
+    /// The correction at K = `k_deep` (None: ω = ∞) in depth `depth` (m)
+    /// for points within `reach` (whose vertical extent must be below h).
+    pub fn new(k_deep: Option<f64>, depth: f64, reach: Reach) -> DepthCorrection {
+        let h = depth;
+        let decay_length = (2.0 * h - reach.vertical).max(h);
+        let k_decay = 38.0 / decay_length;
+        let piece = (14.0 / reach.horizontal).min(2.5 / h);
+        let k0 = k_deep.map(|k| dispersion::depth_wave_number(k * h) / h);
+        let subtract = matches!(k0, Some(k0) if k0 * decay_length < 45.0);
+        let mut breaks = vec![0.0];
+        let mut end = k_decay;
+        if let (true, Some(k), Some(k0)) = (subtract, k_deep, k0) {
+            // The poles' positions are known to ≈ ε K, so a node a distance
+            // d from one errs by ≈ ε K ρ/d: the poles are breakpoints (the
+            // nodes then keep 0.5 % of their piece away), or, when closer
+            // together than 1e-4 of a piece, their midpoint is.
+            if k0 - k < 1e-4 * k.min(piece) {
+                breaks.push(0.5 * (k + k0));
+            } else {
+                breaks.extend([k, k0]);
+            }
+            breaks.push(2.0 * k0);
+            end = end.max(2.0 * k0);
+        }
+        if end > *breaks.last().unwrap_or(&0.0) {
+            breaks.push(end);
+        }
+        let rule = gauss_legendre(POINTS_PER_PIECE);
+        let mut nodes = Vec::new();
+        // F's pole at −k₀ limits a piece beginning at k to k + k₀.
+        let reflected_pole = k0.unwrap_or(f64::INFINITY);
+        for pair in breaks.windows(2) {
+            let (mut start, b) = (pair[0], pair[1]);
+            while start < b {
+                let mut length = piece.min(start + reflected_pole);
+                if start + 1.5 * length >= b {
+                    length = b - start;
+                }
+                for &(x, w) in &rule {
+                    nodes.push(node(k_deep, h, start + x * length, w * length));
+                }
+                start += length;
+            }
+        }
+        let poles = match (subtract, k_deep, k0) {
+            (true, Some(k), Some(k0)) => {
+                let limit = 2.0 * k0;
+                let c = |p: f64| {
+                    let sum: f64 = nodes
+                        .iter()
+                        .filter(|n| n.k < limit)
+                        .map(|n| n.weight / (n.k - p))
+                        .sum();
+                    ((limit - p).abs() / p).ln() - sum
+                };
+                Some([c(k), c(k0)])
+            }
+            _ => None,
+        };
+        let propagating = k0.map_or(0.0, |k0| propagating_factor(k0 * h));
+        let constant_tail = -(-end).exp() * exp_e1(Complex64::new(end, 0.0)).re;
+        DepthCorrection {
+            constant_tail,
+            depth,
+            k_deep,
+            k0,
+            nodes,
+            poles,
+            propagating,
+        }
+    }
+
+    /// The depth h, m.
+    pub fn depth(&self) -> f64 {
+        self.depth
+    }
+
+    /// k₀, the finite-depth wave number (None at ω = ∞).
+    pub fn wave_number(&self) -> Option<f64> {
+        self.k0
+    }
+
+    /// N₀ = 4π cosh²k₀h/(2k₀h + sinh 2k₀h), the propagating wave's
+    /// factor (2π in deep water; 0 at ω = ∞).
+    pub fn propagating_factor(&self) -> f64 {
+        self.propagating
+    }
+
+    /// Number of wave-number nodes (the rank of the smooth remainder).
+    pub fn nodes(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// f(z) = cosh k₀(z + h)/cosh k₀h and f'(z).
+    pub fn depth_factor(&self, z: f64) -> [f64; 2] {
+        let Some(k0) = self.k0 else {
+            return [0.0, 0.0];
+        };
+        let h = self.depth;
+        let (e, down, tail) = (
+            (k0 * z).exp(),
+            (-2.0 * k0 * (z + h)).exp(),
+            1.0 + (-2.0 * k0 * h).exp(),
+        );
+        [e * (1.0 + down) / tail, k0 * e * (1.0 - down) / tail]
+    }
+
+    /// Re D and its gradient (∂/∂y, ∂/∂z at P) for one source point
+    /// (no mirror), with ln r_b added: Re(G_h − G_∞) at P.
+    pub fn real_part(&self, p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
+        let h = self.depth;
+        let x = p[0] - q[0];
+        let (mut v, mut dy, mut dz) = (0.0, 0.0, 0.0);
+        for n in &self.nodes {
+            let k = n.k;
+            let (c, s) = ((k * x).cos(), (k * x).sin());
+            let bottom = n.bottom * (k * (q[1] + h)).cosh();
+            let surface = n.surface * (k * (p[1] + q[1])).exp();
+            let (ch, sh) = ((k * (p[1] + h)).cosh(), (k * (p[1] + h)).sinh());
+            v += (bottom * ch + surface) * c + n.constant;
+            dy -= k * (bottom * ch + surface) * s;
+            dz += k * (bottom * sh + surface) * c;
+        }
+        if let (Some([c_k, c_0]), Some(k), Some(k0)) = (self.poles, self.k_deep, self.k0) {
+            let e = 2.0 * (k * (p[1] + q[1])).exp();
+            v += c_k * e * (k * x).cos();
+            dy -= c_k * e * k * (k * x).sin();
+            dz += c_k * e * k * (k * x).cos();
+            let [f, df] = self.depth_factor(p[1]);
+            let r = -self.propagating / std::f64::consts::PI * self.depth_factor(q[1])[0];
+            v += c_0 * r * f * (k0 * x).cos();
+            dy -= c_0 * r * f * k0 * (k0 * x).sin();
+            dz += c_0 * r * df * (k0 * x).cos();
+        }
+        v += self.constant_tail;
+        let image = [q[0], -2.0 * h - q[1]];
+        let (bx, bz) = (p[0] - image[0], p[1] - image[1]);
+        let rb2 = bx * bx + bz * bz;
+        [v + 0.5 * rb2.ln(), dy + bx / rb2, dz + bz / rb2]
+    }
+
+    /// Im G_h and its gradient at P for one source point:
+    /// N₀ f(z) f(z_Q) cos k₀X.
+    pub fn imaginary_part(&self, p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
+        let Some(k0) = self.k0 else {
+            return [0.0; 3];
+        };
+        let x = p[0] - q[0];
+        let [f, df] = self.depth_factor(p[1]);
+        let a = self.propagating * self.depth_factor(q[1])[0];
+        [
+            a * f * (k0 * x).cos(),
+            -a * f * k0 * (k0 * x).sin(),
+            a * df * (k0 * x).cos(),
+        ]
+    }
+
+    /// v̂_j = ∫_j f(z_Q) cos(k₀ y_Q) ds of every panel: the columns of the
+    /// rank-one imaginary part of the influence matrix, 2N₀ f(z) cos(k₀y)
+    /// v̂_j over the panel and its mirror (zero at ω = ∞).
+    pub fn wave_moments(&self, sources: &[&Panel]) -> Vec<f64> {
+        let Some(k0) = self.k0 else {
+            return vec![0.0; sources.len()];
+        };
+        let tail = 1.0 + (-2.0 * k0 * self.depth).exp();
+        let down = (-2.0 * k0 * self.depth).exp();
+        sources
+            .iter()
+            .map(|panel| {
+                let up = exponential_moment(panel, k0, k0);
+                let below = exponential_moment(panel, -k0, k0);
+                (up + down * below).re / tail
+            })
+            .collect()
+    }
+
+    /// The influence of every source panel and its centreplane mirror,
+    /// ∫_{j ∪ j'} (ln r_b + Re D) ds, at every point of `rows`: the value
+    /// where the row's direction is None, the derivative along it
+    /// otherwise. Rows × sources.
+    pub fn influence_matrix(
+        &self,
+        rows: &[([f64; 2], Option<[f64; 2]>)],
+        sources: &[&Panel],
+    ) -> Mat<f64> {
+        let h = self.depth;
+        let (n_rows, n_sources, m) = (rows.len(), sources.len(), self.nodes.len());
+        let poles = usize::from(self.poles.is_some()) * 2;
+        let rank = 2 * m + poles;
+        // Field factors (rows × rank) and source moments (rank × sources).
+        let mut field = Mat::<f64>::zeros(n_rows, rank);
+        let mut moments = Mat::<f64>::zeros(rank, n_sources);
+        for (j, panel) in sources.iter().enumerate() {
+            for (i, n) in self.nodes.iter().enumerate() {
+                let up = exponential_moment(panel, n.k, n.k);
+                let below = exponential_moment(panel, -n.k, n.k);
+                moments[(2 * i, j)] = 0.5 * ((n.k * h).exp() * up + (-n.k * h).exp() * below).re;
+                moments[(2 * i + 1, j)] = up.re;
+            }
+            if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
+                moments[(2 * m, j)] = exponential_moment(panel, k, k).re;
+            }
+        }
+        if self.poles.is_some() {
+            for (j, v) in self.wave_moments(sources).into_iter().enumerate() {
+                moments[(2 * m + 1, j)] = v;
+            }
+        }
+        let lengths: Vec<f64> = sources.iter().map(|p| p.length()).collect();
+        let constant: f64 = self.nodes.iter().map(|n| n.constant).sum::<f64>() + self.constant_tail;
+        let mut out = Mat::<f64>::zeros(n_rows, n_sources);
+        for (r, &(p, direction)) in rows.iter().enumerate() {
+            let directional = |value: f64, d_dy: f64, d_dz: f64| match direction {
+                None => value,
+                Some([ny, nz]) => ny * d_dy + nz * d_dz,
+            };
+            for (i, n) in self.nodes.iter().enumerate() {
+                let k = n.k;
+                let (c, s) = ((k * p[0]).cos(), (k * p[0]).sin());
+                let (ch, sh) = ((k * (p[1] + h)).cosh(), (k * (p[1] + h)).sinh());
+                let e = (k * p[1]).exp();
+                field[(r, 2 * i)] = 2.0 * n.bottom * directional(c * ch, -k * s * ch, k * c * sh);
+                field[(r, 2 * i + 1)] = 2.0 * n.surface * directional(c * e, -k * s * e, k * c * e);
+            }
+            if let (Some([c_k, c_0]), Some(k), Some(k0)) = (self.poles, self.k_deep, self.k0) {
+                let (c, s, e) = ((k * p[0]).cos(), (k * p[0]).sin(), (k * p[1]).exp());
+                field[(r, 2 * m)] = 4.0 * c_k * directional(c * e, -k * s * e, k * c * e);
+                let [f, df] = self.depth_factor(p[1]);
+                let (c, s) = ((k0 * p[0]).cos(), (k0 * p[0]).sin());
+                let scale = -2.0 * c_0 * self.propagating / std::f64::consts::PI;
+                field[(r, 2 * m + 1)] = scale * directional(c * f, -k0 * s * f, c * df);
+            }
+            // The constant term and the bottom image's logarithms.
+            for (j, panel) in sources.iter().enumerate() {
+                let mut entry = match direction {
+                    None => 2.0 * constant * lengths[j],
+                    Some(_) => 0.0,
+                };
+                for image in [**panel, panel.mirrored_in_centreplane()] {
+                    let reflected = Panel {
+                        a: [image.a[0], -2.0 * h - image.a[1]],
+                        b: [image.b[0], -2.0 * h - image.b[1]],
+                    };
+                    let log = reflected.log_integral(p, false);
+                    entry += directional(log.value, log.d_dy, log.d_dz);
+                }
+                out[(r, j)] = entry;
+            }
+        }
+        faer::linalg::matmul::matmul(
+            out.as_mut(),
+            faer::Accum::Add,
+            field.as_ref(),
+            moments.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
+        out
+    }
+}
+
+/// 2/(k − K) − 1/k (−1/k at ω = ∞).
+fn surface_factor(k_deep: Option<f64>, k: f64) -> f64 {
+    match k_deep {
+        Some(kd) => 2.0 / (k - kd) - 1.0 / k,
+        None => -1.0 / k,
+    }
+}
+
+/// The node at wave number `k` with quadrature weight `w`.
+fn node(k_deep: Option<f64>, h: f64, k: f64, w: f64) -> Node {
+    // F = [2e^{−2kh}/(1 + e^{−2kh})] (K + k)/(k (K − k tanh kh)).
+    // decay = 1 − tanh kh, so K − k tanh kh = (K − k) + k·decay: no
+    // cancellation between K and k tanh kh near the pole k₀ ≈ K.
+    let decay = 2.0 * (-2.0 * k * h).exp() / (1.0 + (-2.0 * k * h).exp());
+    let ratio = match k_deep {
+        Some(kd) => (kd + k) / ((kd - k) + k * decay),
+        None => 1.0,
+    };
+    Node {
+        k,
+        weight: w,
+        bottom: w * 2.0 * decay * ratio / k,
+        surface: w * surface_factor(k_deep, k),
+        constant: -w * (-k).exp() / k,
+    }
+}
+
+/// N₀ = 4π cosh²x/(2x + sinh 2x) at x = k₀h, without overflow.
+fn propagating_factor(x: f64) -> f64 {
+    let e = (-2.0 * x).exp();
+    // cosh²x = e^{2x}(1 + e^{−2x})²/4, sinh 2x = e^{2x}(1 − e^{−4x})/2.
+    4.0 * std::f64::consts::PI * 0.25 * (1.0 + e) * (1.0 + e) / (2.0 * x * e + 0.5 * (1.0 - e * e))
+}
+
+/// ∫_panel e^{a z + i b y} ds.
+fn exponential_moment(panel: &Panel, a: f64, b: f64) -> Complex64 {
+    let w = |q: [f64; 2]| Complex64::new(a * q[1], b * q[0]);
+    let (wa, wb) = (w(panel.a), w(panel.b));
+    panel.length() * exp_mean(wb - wa, wa.exp(), wb.exp())
+}
