@@ -21,6 +21,8 @@
 //! - [`lewis`], [`conformal`], [`multipole`]: Lewis forms, close-fit
 //!   conformal maps (e.g. of rectangles) and the Ursell–Tasai multipole
 //!   method on them, the independent second solver;
+//! - [`eigenfunction`]: heave of a rectangle in finite depth by matched
+//!   eigenfunction expansions (reference for finite-depth solvers);
 //! - [`froude_krylov`]: F(x) on the exact contour and the Smith depth;
 //! - [`diffraction`]: beam-sea diffraction, direct and by Haskind;
 //! - [`hull`]: all stations × all frequencies in parallel;
@@ -32,6 +34,7 @@ pub mod conformal;
 pub mod diffraction;
 pub mod e1;
 pub(crate) mod e1_table;
+pub mod eigenfunction;
 pub mod froude_krylov;
 pub mod geometry;
 pub(crate) mod green;

@@ -4,6 +4,7 @@ mod support;
 
 mod diffraction;
 mod e1;
+mod eigenfunction;
 mod experiments;
 mod high_frequency;
 mod hull;
