@@ -9,6 +9,8 @@
 //! - `wave_terms`: e^z E1(z) and the two antiderivatives the panel
 //!   integrals need, four points at a time;
 //! - `green`: deep-water 2-D pulsating source and its regular part;
+//! - [`finite_depth`]: the finite-depth source as the deep one plus the
+//!   bottom's image and a smooth separable remainder;
 //! - `panel`: straight panels and closed-form log integrals;
 //! - `influence`: rows of panel influence coefficients in closed form;
 //! - `spacing`: body panel spacing graded towards the waterline;
@@ -21,6 +23,8 @@
 //! - [`lewis`], [`conformal`], [`multipole`]: Lewis forms, close-fit
 //!   conformal maps (e.g. of rectangles) and the Ursell–Tasai multipole
 //!   method on them, the independent second solver;
+//! - [`eigenfunction`]: heave of a rectangle in finite depth by matched
+//!   eigenfunction expansions (reference for finite-depth solvers);
 //! - [`froude_krylov`]: F(x) on the exact contour and the Smith depth;
 //! - [`diffraction`]: beam-sea diffraction, direct and by Haskind;
 //! - [`hull`]: all stations × all frequencies in parallel;
@@ -32,6 +36,7 @@ pub mod conformal;
 pub mod diffraction;
 pub mod e1;
 pub(crate) mod e1_table;
+pub mod eigenfunction;
 pub mod finite_depth;
 pub mod froude_krylov;
 pub mod geometry;

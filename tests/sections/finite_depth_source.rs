@@ -83,7 +83,7 @@ fn integral(k: f64, h: f64, reach: Reach, p: [f64; 2], q: [f64; 2]) -> [num_comp
 /// depth, at horizontal separations from 1 m to 35 m.
 fn pairs(h: f64) -> Vec<([f64; 2], [f64; 2])> {
     let mut out = Vec::new();
-    for (yq, zq) in [(0.0, -10.0), (17.5, -0.3), (8.0, -6.0), (17.5, 0.0)] {
+    for (yq, zq) in [(0.0_f64, -10.0), (17.5, -0.3), (8.0, -6.0), (17.5, 0.0)] {
         for (y, z) in [
             (1.0, -10.0),
             (-17.5, -2.0),

@@ -4,6 +4,7 @@ mod support;
 
 mod diffraction;
 mod e1;
+mod eigenfunction;
 mod experiments;
 mod finite_depth_source;
 mod high_frequency;
