@@ -40,17 +40,24 @@ pub struct BeamSeaHeaveExcitation {
     pub diffraction_haskind: Complex64,
 }
 
-/// ∂φ_I,s/∂n at a panel midpoint (symmetric incident potential).
+/// ∂φ_I,s/∂n at a panel midpoint (symmetric incident potential
+/// (ig/ω) f(z) cos ky, f the depth factor: e^{kz} in deep water).
 fn incident_normal_velocity(panel: &Panel, omega: f64, water: &Water) -> Complex64 {
     let k = water.wave_number(omega);
     let [y, z] = panel.midpoint();
     let n = panel.normal();
-    let amplitude = Complex64::new(0.0, water.gravity / omega) * water.depth_factor(k, z) * k;
-    amplitude * (-(k * y).sin() * n[0] + (k * y).cos() * n[1])
+    let q = incident_depth_weight(k, water.depth.metres());
+    let (f, df) = (
+        water.depth_factor(k, z),
+        k * (k * z).exp() * (1.0 - q * (-2.0 * k * z).exp()) / (1.0 + q),
+    );
+    Complex64::new(0.0, water.gravity / omega)
+        * (-k * f * (k * y).sin() * n[0] + df * (k * y).cos() * n[1])
 }
 
 /// The sectional Haskind integral for heave:
-/// I = ∮ φ₃ ∂/∂n [e^{kz} cos(k y sin β)] dl over both sides, with φ₃ the
+/// I = ∮ φ₃ ∂/∂n [f(z) cos(k y sin β)] dl over both sides (f = e^{kz} in
+/// deep water, cosh k(z + h)/cosh kh in depth h), with φ₃ the
 /// heave radiation potential on the contour (midpoint rule on the panels;
 /// the antisymmetric part of the incident wave does not excite heave of a
 /// symmetric section). The sectional diffraction force is then
@@ -60,38 +67,69 @@ pub fn haskind_integral(
     potential: &[Complex64],
     k: f64,
     sin_beta: f64,
+    depth: Option<f64>,
 ) -> Complex64 {
-    haskind_with_weights(&haskind_weights(mesh, k, sin_beta), potential)
+    haskind_with_weights(&haskind_weights(mesh, k, sin_beta, depth), potential)
 }
 
-/// The panel weights 2 ∂/∂n[e^{kz} cos(k y sin β)] L of the Haskind
-/// integral on `mesh` (reusable for every potential on the same mesh):
-/// w = 2k Re[e^{kz + iky sin β} (n_z + i sin β n_y)] L at each midpoint,
-/// with L n = (Δz, −Δy).
-pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64) -> Vec<f64> {
+/// The panel weights 2 ∂/∂n[f(z) cos(k y sin β)] L of the Haskind
+/// integral on `mesh` (reusable for every potential on the same mesh),
+/// f(z) the incident wave's depth factor in water of depth `depth` (None:
+/// deep, f = e^{kz}; [`incident_depth_weight`]).
+pub fn haskind_weights(mesh: &SectionMesh, k: f64, sin_beta: f64, depth: Option<f64>) -> Vec<f64> {
     let mut out = Vec::new();
-    haskind_weights_into(mesh, k, sin_beta, &mut out);
+    haskind_weights_into(mesh, k, sin_beta, depth, &mut out);
     out
 }
 
-/// [`haskind_weights`] into `out` (cleared first), four midpoints at a
-/// time ([`crate::simd::exp4_parts`]).
-pub fn haskind_weights_into(mesh: &SectionMesh, k: f64, sin_beta: f64, out: &mut Vec<f64>) {
-    let ks = k * sin_beta;
+/// The weight q = e^{−2kh} of e^{−kz} in the incident wave's depth factor
+/// f(z) = cosh k(z + h)/cosh kh = (e^{kz} + q e^{−kz})/(1 + q) (0 in deep
+/// water).
+pub fn incident_depth_weight(k: f64, depth: Option<f64>) -> f64 {
+    depth.map_or(0.0, |h| (-2.0 * k * h).exp())
+}
+
+/// [`haskind_weights`] into `out` (cleared first): for f = e^{kz},
+/// w = 2 Re[e^{kz + iky sin β}(k n_z + i k sin β n_y)] L at each midpoint
+/// (L n = (Δz, −Δy)); in finite depth the same with e^{−kz} added with
+/// weight q and the sum divided by 1 + q.
+pub fn haskind_weights_into(
+    mesh: &SectionMesh,
+    k: f64,
+    sin_beta: f64,
+    depth: Option<f64>,
+    out: &mut Vec<f64>,
+) {
     out.clear();
+    exponential_weights(mesh, k, 1.0, sin_beta, out);
+    let q = incident_depth_weight(k, depth);
+    if q > 0.0 {
+        let mut image = Vec::with_capacity(out.len());
+        exponential_weights(mesh, k, -1.0, sin_beta, &mut image);
+        for (w, v) in out.iter_mut().zip(image) {
+            *w = (*w + q * v) / (1.0 + q);
+        }
+    }
+}
+
+/// 2 ∂/∂n[e^{σkz} cos(k y sin β)] L (σ = `sign`, ±1) at every body
+/// midpoint, appended to `out`, four midpoints at a time
+/// ([`crate::simd::exp4_parts`]).
+fn exponential_weights(mesh: &SectionMesh, k: f64, sign: f64, sin_beta: f64, out: &mut Vec<f64>) {
+    let (a, b) = (sign * k, k * sin_beta);
     for chunk in mesh.body.chunks(4) {
-        let (mut kz, mut ksy, mut dy, mut dz) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        let (mut az, mut by, mut dy, mut dz) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
             let m = p.midpoint();
-            kz[l] = k * m[1];
-            ksy[l] = ks * m[0];
+            az[l] = a * m[1];
+            by[l] = b * m[0];
             dy[l] = p.b[0] - p.a[0];
             dz[l] = p.b[1] - p.a[1];
         }
-        let (re, im) = exp4_parts(kz, ksy);
+        let (re, im) = exp4_parts(az, by);
         let mut w = [0.0; 4];
         for l in 0..4 {
-            w[l] = 2.0 * k * (re[l] * -dy[l] - im[l] * sin_beta * dz[l]);
+            w[l] = 2.0 * k * (sign * re[l] * -dy[l] - im[l] * sin_beta * dz[l]);
         }
         out.extend_from_slice(&w[..chunk.len()]);
     }
@@ -107,22 +145,54 @@ pub fn haskind_weights_nested(
     coarse: &SectionMesh,
     k: f64,
     sin_beta: f64,
+    depth: Option<f64>,
     coarse_out: &mut Vec<f64>,
     fine_out: &mut Vec<f64>,
 ) {
-    let ks = k * sin_beta;
-    let weight = |e: Complex64, dy: f64, dz: f64| 2.0 * k * (e.re * -dy - e.im * sin_beta * dz);
     coarse_out.clear();
     fine_out.clear();
+    nested_exponential_weights(coarse, k, 1.0, sin_beta, coarse_out, fine_out);
+    let q = incident_depth_weight(k, depth);
+    if q > 0.0 {
+        let (mut coarse_image, mut fine_image) = (Vec::new(), Vec::new());
+        nested_exponential_weights(
+            coarse,
+            k,
+            -1.0,
+            sin_beta,
+            &mut coarse_image,
+            &mut fine_image,
+        );
+        for (out, image) in [(coarse_out, coarse_image), (fine_out, fine_image)] {
+            for (w, v) in out.iter_mut().zip(image) {
+                *w = (*w + q * v) / (1.0 + q);
+            }
+        }
+    }
+}
+
+/// The nested form of [`exponential_weights`] (see
+/// [`haskind_weights_nested`]), appended to both outputs.
+fn nested_exponential_weights(
+    coarse: &SectionMesh,
+    k: f64,
+    sign: f64,
+    sin_beta: f64,
+    coarse_out: &mut Vec<f64>,
+    fine_out: &mut Vec<f64>,
+) {
+    let (a, b) = (sign * k, k * sin_beta);
+    let weight =
+        |e: Complex64, dy: f64, dz: f64| 2.0 * k * (sign * e.re * -dy - e.im * sin_beta * dz);
     for chunk in coarse.body.chunks(4) {
         let (mut first, mut first_i) = ([0.0; 4], [0.0; 4]);
         let (mut step, mut step_i) = ([0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
             let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
-            first[l] = k * (p.a[1] + 0.25 * dz);
-            first_i[l] = ks * (p.a[0] + 0.25 * dy);
-            step[l] = k * 0.25 * dz;
-            step_i[l] = ks * 0.25 * dy;
+            first[l] = a * (p.a[1] + 0.25 * dz);
+            first_i[l] = b * (p.a[0] + 0.25 * dy);
+            step[l] = a * 0.25 * dz;
+            step_i[l] = b * 0.25 * dy;
         }
         let (e_re, e_im) = exp4_parts(first, first_i);
         let (x_re, x_im) = exp4_parts(step, step_i);
@@ -165,11 +235,14 @@ pub fn beam_sea_heave_excitation(
             .sum::<Complex64>();
     let radiation = HeaveRadiation::new(mesh, Frequency::Finite(omega), water)?;
     // −iωρ (ig/ω) I = ρ g I at zero speed.
-    let diffraction_haskind =
-        water.density * water.gravity * haskind_integral(mesh, &radiation.potential, k, 1.0);
+    let diffraction_haskind = water.density
+        * water.gravity
+        * haskind_integral(mesh, &radiation.potential, k, 1.0, water.depth.metres());
     Ok(BeamSeaHeaveExcitation {
         froude_krylov: Complex64::new(
-            water.density * water.gravity * froude_krylov_integral(shape, k, 1.0),
+            water.density
+                * water.gravity
+                * froude_krylov_integral(shape, k, 1.0, water.depth.metres()),
             0.0,
         ),
         diffraction_direct,
@@ -182,46 +255,56 @@ mod tests {
     use super::*;
 
     /// The nested evaluation on a mesh and its refinement against the
-    /// weights of each mesh on its own: 1e-12.
+    /// weights of each mesh on its own, deep and in depth 3.6 m: 1e-12.
     #[test]
     fn nested_weights_equal_the_weights_of_each_mesh() {
         let shape = SectionShape::new(vec![[0.0, -3.0], [4.0, -3.0], [5.0, -2.0], [5.5, 0.0]]);
         let coarse = shape.mesh(15, 0);
         let fine = coarse.refined();
-        for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
-            let (mut c, mut f) = (Vec::new(), Vec::new());
-            haskind_weights_nested(&coarse, k, sin_beta, &mut c, &mut f);
-            for (nested, mesh) in [(&c, &coarse), (&f, &fine)] {
-                let separate = haskind_weights(mesh, k, sin_beta);
-                assert_eq!(nested.len(), separate.len());
-                for (a, b) in nested.iter().zip(&separate) {
-                    assert!((a - b).abs() <= 1e-12 * 2.0 * k * 6.0, "{k}: {a} vs {b}");
+        for depth in [None, Some(3.6)] {
+            for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
+                let (mut c, mut f) = (Vec::new(), Vec::new());
+                haskind_weights_nested(&coarse, k, sin_beta, depth, &mut c, &mut f);
+                for (nested, mesh) in [(&c, &coarse), (&f, &fine)] {
+                    let separate = haskind_weights(mesh, k, sin_beta, depth);
+                    assert_eq!(nested.len(), separate.len());
+                    for (a, b) in nested.iter().zip(&separate) {
+                        assert!((a - b).abs() <= 1e-12 * 2.0 * k * 6.0, "{k}: {a} vs {b}");
+                    }
                 }
             }
         }
     }
 
     /// The weights against the direct formula
-    /// 2 ∂/∂n[e^{kz} cos(k y sin β)] L at every midpoint: 1e-12.
+    /// 2 ∂/∂n[f(z) cos(k y sin β)] L at every midpoint, f = e^{kz} in deep
+    /// water and cosh k(z + h)/cosh kh in depth h = 3.6 m: 1e-12.
     #[test]
     fn haskind_weights_equal_the_direct_formula() {
         let shape = SectionShape::new(vec![[0.0, -3.0], [4.0, -3.0], [5.0, -2.0], [5.5, 0.0]]);
         let mesh = shape.mesh(40, 0);
-        for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
-            let w = haskind_weights(&mesh, k, sin_beta);
-            for (p, w) in mesh.body.iter().zip(&w) {
-                let [y, z] = p.midpoint();
-                let n = p.normal();
-                let ks = k * sin_beta;
-                let direct = 2.0
-                    * k
-                    * (k * z).exp()
-                    * (-sin_beta * (ks * y).sin() * n[0] + (ks * y).cos() * n[1])
-                    * p.length();
-                assert!(
-                    (w - direct).abs() <= 1e-12 * (2.0 * k * p.length()),
-                    "{k}: {w} vs {direct}"
-                );
+        for depth in [None, Some(3.6)] {
+            for (k, sin_beta) in [(0.05, 0.0), (0.7, 0.5), (3.0, 1.0)] {
+                let w = haskind_weights(&mesh, k, sin_beta, depth);
+                for (p, w) in mesh.body.iter().zip(&w) {
+                    let [y, z] = p.midpoint();
+                    let n = p.normal();
+                    let ks = k * sin_beta;
+                    let (f, df) = match depth {
+                        None => ((k * z).exp(), k * (k * z).exp()),
+                        Some(h) => (
+                            (k * (z + h)).cosh() / (k * h).cosh(),
+                            k * (k * (z + h)).sinh() / (k * h).cosh(),
+                        ),
+                    };
+                    let direct = 2.0
+                        * (-f * ks * (ks * y).sin() * n[0] + df * (ks * y).cos() * n[1])
+                        * p.length();
+                    assert!(
+                        (w - direct).abs() <= 1e-12 * (2.0 * k * p.length()),
+                        "{k} {depth:?}: {w} vs {direct}"
+                    );
+                }
             }
         }
     }

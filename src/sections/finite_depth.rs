@@ -91,6 +91,15 @@ impl Reach {
             vertical: z,
         }
     }
+
+    /// The reach of the panels of `self` seen also from the point `p`.
+    pub fn including(self, p: [f64; 2]) -> Reach {
+        let half = 0.5 * self.horizontal;
+        Reach {
+            horizontal: self.horizontal.max(p[0].abs() + half),
+            vertical: self.vertical.max(-p[1]),
+        }
+    }
 }
 
 /// One node of the wave-number quadrature with its three weights.
@@ -159,13 +168,17 @@ impl DepthCorrection {
         let reflected_pole = k0.unwrap_or(f64::INFINITY);
         for pair in breaks.windows(2) {
             let (mut start, b) = (pair[0], pair[1]);
-            while start < b {
+            loop {
                 let mut length = piece.min(start + reflected_pole);
-                if start + 1.5 * length >= b {
+                let last = start + 1.5 * length >= b;
+                if last {
                     length = b - start;
                 }
                 for &(x, w) in &rule {
                     nodes.push(node(k_deep, h, start + x * length, w * length));
+                }
+                if last {
+                    break;
                 }
                 start += length;
             }

@@ -18,26 +18,44 @@ use super::geometry::SectionShape;
 use crate::simd::{exp4_parts, exp_mean};
 use num_complex::Complex64;
 
-/// F(x) for wavenumber `k` and sin β (real: the section is symmetric).
+/// F(x) for wavenumber `k` and sin β (real: the section is symmetric) in
+/// water of depth `depth` (None: deep): with the depth factor
+/// f(z) = (e^{kz} + q e^{−kz})/(1 + q), q = e^{−2kh}, F is the deep-water
+/// integral plus q times the same integral of e^{−kz}, over 1 + q.
+pub fn froude_krylov_integral(
+    shape: &SectionShape,
+    k: f64,
+    sin_beta: f64,
+    depth: Option<f64>,
+) -> f64 {
+    let deep = exponential_integral(shape, k, k * sin_beta);
+    let q = depth.map_or(0.0, |h| (-2.0 * k * h).exp());
+    if q > 0.0 {
+        (deep + q * exponential_integral(shape, -k, k * sin_beta)) / (1.0 + q)
+    } else {
+        deep
+    }
+}
+
+/// 2 ∫_{keel → waterline} e^{a z} cos(b y) dy along the contour.
 /// The exponentials e^{c} of the contour points four at a time
 /// ([`crate::simd::exp4_parts`]); each segment contributes
 /// 2 Re[Δy (e^{c₁} − e^{c₀})/(c₁ − c₀)], by the series of
 /// e^{c₀} (e^d − 1)/d when |d| = |c₁ − c₀| < 0.01 (to d⁶: 2e-19 truncation;
 /// the difference form then loses at most 1e-14).
-pub fn froude_krylov_integral(shape: &SectionShape, k: f64, sin_beta: f64) -> f64 {
-    let ks = k * sin_beta;
+fn exponential_integral(shape: &SectionShape, a: f64, b: f64) -> f64 {
     let mut sum = 0.0;
     // The previous point: y, exponent c and e^c.
     let mut previous: Option<(f64, Complex64, Complex64)> = None;
     for chunk in shape.points().chunks(4) {
-        let (mut kz, mut ksy) = ([0.0; 4], [0.0; 4]);
+        let (mut az, mut by) = ([0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
-            kz[l] = k * p[1];
-            ksy[l] = ks * p[0];
+            az[l] = a * p[1];
+            by[l] = b * p[0];
         }
-        let (re, im) = exp4_parts(kz, ksy);
+        let (re, im) = exp4_parts(az, by);
         for (l, p) in chunk.iter().enumerate() {
-            let (c, e) = (Complex64::new(kz[l], ksy[l]), Complex64::new(re[l], im[l]));
+            let (c, e) = (Complex64::new(az[l], by[l]), Complex64::new(re[l], im[l]));
             if let Some((y0, c0, e0)) = previous {
                 let dy = p[0] - y0;
                 if dy != 0.0 {
@@ -59,7 +77,7 @@ pub fn mean_depth(shape: &SectionShape, k: f64) -> f64 {
     if k * shape.draft() < 1e-8 {
         return shape.area() / beam;
     }
-    -(froude_krylov_integral(shape, k, 0.0) / beam).ln() / k
+    -(froude_krylov_integral(shape, k, 0.0, None) / beam).ln() / k
 }
 
 #[cfg(test)]
@@ -70,10 +88,34 @@ mod tests {
         SectionShape::new(vec![[0.0, -2.5], [5.0, -2.5], [5.0, 0.0]])
     }
 
+    /// In depth h the rectangle's F is B cosh k(h − T)/cosh kh in head
+    /// seas and 2 f(−T) sin(kB sin β/2)/(k sin β) obliquely: 1e-12, for
+    /// k h from 0.025 (shallow) to 45.
+    #[test]
+    fn rectangle_in_finite_depth_has_the_closed_form() {
+        for h in [2.6_f64, 3.5, 10.0] {
+            for k in [0.01_f64, 0.3, 2.0, 4.5] {
+                let f_keel = (k * (h - 2.5)).cosh() / (k * h).cosh();
+                for s in [0.0, 0.5, 1.0] {
+                    let f = froude_krylov_integral(&rectangle(), k, s, Some(h));
+                    let exact = if s == 0.0 {
+                        10.0 * f_keel
+                    } else {
+                        2.0 * f_keel * (5.0 * k * s).sin() / (k * s)
+                    };
+                    assert!(
+                        (f - exact).abs() <= 1e-12 * 10.0,
+                        "h {h} k {k} s {s}: {f} vs {exact}"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn rectangle_in_head_seas_is_b_exp_minus_kt() {
         for k in [1e-6, 0.01, 0.3, 2.0, 9.0] {
-            let f = froude_krylov_integral(&rectangle(), k, 0.0);
+            let f = froude_krylov_integral(&rectangle(), k, 0.0, None);
             let exact = 10.0 * (-2.5 * k).exp();
             assert!((f - exact).abs() <= 1e-10 * exact, "k {k}: {f} vs {exact}");
         }
@@ -82,7 +124,7 @@ mod tests {
     #[test]
     fn rectangle_in_oblique_seas_matches_the_closed_form() {
         for (k, s) in [(0.2, 1.0), (1.3, 0.5), (4.0, -0.7)] {
-            let f = froude_krylov_integral(&rectangle(), k, s);
+            let f = froude_krylov_integral(&rectangle(), k, s, None);
             let exact = 2.0 * (-2.5 * k).exp() * (5.0 * k * s).sin() / (k * s);
             assert!(
                 (f - exact).abs() <= 1e-10 * exact.abs().max(1e-3),
@@ -114,7 +156,7 @@ mod tests {
                 q += 2.0 * (k * z).exp() * (k * s * y).cos() * (w[1][0] - w[0][0]) / 2000.0;
             }
         }
-        let f = froude_krylov_integral(&shape, k, s);
+        let f = froude_krylov_integral(&shape, k, s, None);
         assert!((f - q).abs() < 1e-7 * q.abs(), "{f} vs {q}");
         // d̄ → A/B as k → 0 and lies between 0 and the draft.
         let d0 = mean_depth(&shape, 1e-9);

@@ -54,6 +54,8 @@ pub struct HullSections {
     solutions: Vec<Vec<Option<SectionSolution>>>,
     /// Distinct section of each station.
     shape_of: Vec<usize>,
+    /// The water depth the sections were solved in (None: deep), m.
+    depth: Option<f64>,
 }
 
 impl HullSections {
@@ -158,7 +160,13 @@ impl HullSections {
             stations,
             solutions,
             shape_of,
+            depth: water.depth.metres(),
         })
+    }
+
+    /// The water depth the sections were solved in, m (None: deep).
+    pub fn depth(&self) -> Option<f64> {
+        self.depth
     }
 
     /// The distinct section (index into the solved shapes) of `station`:
@@ -227,7 +235,7 @@ impl HullSections {
                     scratch.weights.push(Vec::new());
                 }
                 let (fine, rest) = scratch.weights[i..].split_at_mut(1);
-                haskind_weights_nested(coarse, k, sin_beta, &mut rest[0], &mut fine[0]);
+                haskind_weights_nested(coarse, k, sin_beta, self.depth, &mut rest[0], &mut fine[0]);
                 scratch.keys.extend([fine_key, MeshKey::coarse(s.request)]);
             }
             *out = s.combine_keyed(|key, r, mesh| {
@@ -239,7 +247,13 @@ impl HullSections {
                         if scratch.weights.len() == i {
                             scratch.weights.push(Vec::new());
                         }
-                        haskind_weights_into(mesh, k, sin_beta, &mut scratch.weights[i]);
+                        haskind_weights_into(
+                            mesh,
+                            k,
+                            sin_beta,
+                            self.depth,
+                            &mut scratch.weights[i],
+                        );
                         i
                     }
                 };

@@ -1,5 +1,6 @@
-//! Heave radiation of a symmetric section in deep water by the close-fit
-//! pulsating-source method (Frank 1967; docs/theory.md §4.2), with
+//! Heave radiation of a symmetric section by the close-fit pulsating-source
+//! method (Frank 1967; docs/theory.md §4.2), in deep water or in finite
+//! depth (the source of `finite_depth`, docs/theory.md §4.7), with
 //! irregular-frequency removal by an interior free-surface lid and
 //! port–starboard symmetry (sources σ_j on the starboard panels and,
 //! equal, on their mirror images).
@@ -52,12 +53,21 @@
 //! c'_i = 4π e^{Kz} cos(Ky), so the rows are assembled from their real
 //! parts only (`super::influence::wave_matrix_row_into`).
 //!
+//! **Finite depth.** The source is the deep one of the same K = ω²/g plus
+//! the bottom's image and a smooth remainder, ln r_b + D, whose panel
+//! integrals are added to the real rows ([`add_depth_correction`]); the
+//! imaginary part is again rank one, 2N₀ f(z) cos(k₀y) v̂_j with the depth
+//! factor f and the propagating factor N₀ (2π in deep water), so the same
+//! solve applies. The lid needs no change: every source satisfies the
+//! bottom condition too, and the interior problem does not see the bottom.
+//!
 //! Force for heave ζ e^{iωt}: the potential is iωζ φ, the pressure
 //! ρω²ζφ, so a − i b/ω = −ρ ∮ φ n_z dl (docs/theory.md §4.1). The far field
 //! φ → 2πi e^{Kz} e^{−iK|y|} C gives the radiated wave amplitude per unit
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::assembly::{lid_logarithmic_row, RowAssembly};
+use super::finite_depth::{DepthCorrection, Reach};
 use super::geometry::SectionMesh;
 use super::influence::{influence_row, logarithmic_row_into, LogScratch, RowScratch, SourceSet};
 use super::lid_block::LidLogBlock;
@@ -130,10 +140,9 @@ impl HeaveRadiation {
             .sum();
         let coefficient = -2.0 * water.density * force; // a − i b/ω (both sides)
         let (damping, wave_amplitude_ratio) = match (frequency, k) {
-            (Frequency::Finite(omega), Some(k)) => (
-                -omega * coefficient.im,
-                k * 2.0 * std::f64::consts::PI * solution.far_field().norm(),
-            ),
+            (Frequency::Finite(omega), Some(_)) => {
+                (-omega * coefficient.im, solution.wave_amplitude())
+            }
             _ => (0.0, 0.0),
         };
         Ok(HeaveRadiation {
@@ -157,8 +166,12 @@ pub struct SymmetricSolution {
     pub sources: Vec<Complex64>,
     /// φ at the body collocation points.
     pub potential: Vec<Complex64>,
-    /// The panel moments v_j of [`wave_moments`] (zero at ω = ∞).
+    /// The panel moments v_j of [`wave_moments`] (zero at ω = ∞); in
+    /// finite depth v̂_j of [`DepthCorrection::wave_moments`].
     wave_moments: Vec<f64>,
+    /// N₀ of the far field φ → i N₀ f(z) e^{−ik₀|y|} C/2 … (2π in deep
+    /// water).
+    propagating_factor: f64,
 }
 
 impl SymmetricSolution {
@@ -182,13 +195,19 @@ impl SymmetricSolution {
         normal_velocity: impl Fn(&Panel) -> Complex64,
         rankine: Option<&RankineInfluence>,
     ) -> Result<SymmetricSolution, SectionError> {
+        // K = ω²/g, the deep-water source's wave number (also in finite
+        // depth, where the correction adds the bottom: `finite_depth`).
         let k = match frequency {
-            Frequency::Finite(omega) => Some(water.wave_number(omega)),
+            Frequency::Finite(omega) => Some(omega * omega / water.gravity),
             Frequency::Infinite => None,
         };
         let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
         let nb = mesh.body.len();
         let n = nb + lid.len();
+        let depth = water.depth.metres().map(|h| {
+            let sources: Vec<&Panel> = mesh.body.iter().chain(lid).collect();
+            DepthCorrection::new(k, h, Reach::of_panels(&sources))
+        });
         let assembly = RowAssembly::new(&mesh.body, lid, k, rankine.map(|r| r.entries.as_slice()));
         let mut matrix = Mat::<f64>::zeros(n, n);
         let mut row_factors = vec![0.0; n];
@@ -241,6 +260,23 @@ impl SymmetricSolution {
                 }
             }
         }
+        let mut column_factors = column_factors;
+        let mut propagating_factor = 2.0 * std::f64::consts::PI;
+        if let Some(correction) = &depth {
+            add_depth_correction(
+                correction,
+                mesh,
+                lid,
+                &mut matrix,
+                &mut potential,
+                [
+                    &mut row_factors,
+                    &mut potential_factors,
+                    &mut column_factors,
+                ],
+            );
+            propagating_factor = correction.propagating_factor();
+        }
         let omega_value = match frequency {
             Frequency::Finite(w) => w,
             Frequency::Infinite => f64::INFINITY,
@@ -266,6 +302,16 @@ impl SymmetricSolution {
             sources: sigma,
             potential: phi,
             wave_moments: column_factors,
+            propagating_factor,
+        })
+    }
+
+    /// |A_w| of the radiated wave on each side per unit amplitude of the
+    /// motion whose normal velocity was solved for: K N₀ |C| (N₀ = 2π in
+    /// deep water; [`DepthCorrection::propagating_factor`]); 0 at ω = ∞.
+    pub fn wave_amplitude(&self) -> f64 {
+        self.wavenumber.map_or(0.0, |k| {
+            k * self.propagating_factor * self.far_field().norm()
         })
     }
 
@@ -299,6 +345,63 @@ pub fn wave_moments(k: f64, sources: &[&Panel]) -> Vec<f64> {
         .collect()
 }
 
+/// Adds the finite-depth part of the source (ln r_b + Re D, `finite_depth`)
+/// to the real influences — `matrix` (the body rows' normal derivatives,
+/// the lid rows' ∂/∂z) and `potential` (the body rows' values) — and
+/// replaces the rank-one imaginary part by the finite-depth one:
+/// Im ∫_{j ∪ j'} G_h ds = 2N₀ f(z) cos(k₀y) v̂_j, so `factors` become
+/// [row c_i, potential c'_i, column v̂_j] with c_i = 2N₀ ∂/∂n[f(z) cos k₀y]
+/// (∂/∂z on the lid) and c'_i = 2N₀ f(z) cos k₀y.
+fn add_depth_correction(
+    correction: &DepthCorrection,
+    mesh: &SectionMesh,
+    lid: &[Panel],
+    matrix: &mut Mat<f64>,
+    potential: &mut [f64],
+    factors: [&mut Vec<f64>; 3],
+) {
+    let nb = mesh.body.len();
+    let sources: Vec<&Panel> = mesh.body.iter().chain(lid).collect();
+    let n = sources.len();
+    let mut rows: Vec<([f64; 2], Option<[f64; 2]>)> = sources
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            (
+                p.midpoint(),
+                Some(if i < nb { p.normal() } else { [0.0, 1.0] }),
+            )
+        })
+        .collect();
+    rows.extend(mesh.body.iter().map(|p| (p.midpoint(), None)));
+    let influence = correction.influence_matrix(&rows, &sources);
+    for i in 0..n {
+        for j in 0..n {
+            matrix[(i, j)] += influence[(i, j)];
+        }
+    }
+    for i in 0..nb {
+        for j in 0..n {
+            potential[i * n + j] += influence[(n + i, j)];
+        }
+    }
+    let [row_factors, potential_factors, column_factors] = factors;
+    *column_factors = correction.wave_moments(&sources);
+    let (n0, k0) = (
+        correction.propagating_factor(),
+        correction.wave_number().unwrap_or(0.0),
+    );
+    for (i, &(p, direction)) in rows[..n].iter().enumerate() {
+        let [f, df] = correction.depth_factor(p[1]);
+        let (c, s) = ((k0 * p[0]).cos(), (k0 * p[0]).sin());
+        let [ny, nz] = direction.unwrap_or([0.0, 1.0]);
+        row_factors[i] = 2.0 * n0 * (nz * df * c - ny * f * k0 * s);
+        if i < nb {
+            potential_factors[i] = 2.0 * n0 * f * c;
+        }
+    }
+}
+
 /// c_i of the rank-one imaginary part c vᵀ of the influence matrix at a
 /// collocation point with `field` = e^{K(z + iy)}
 /// ([`super::influence::field_factor`]):
@@ -322,22 +425,43 @@ fn potential_factor(field: Complex64) -> f64 {
 impl HeaveRadiation {
     /// Potential φ and its gradient (∂/∂y, ∂/∂z) at any fluid point `p`
     /// from the solved sources on `mesh` (the mesh this was solved on).
+    ///
+    /// In finite depth the deep-water source's real part is completed by
+    /// the correction ln r_b + Re D and its imaginary part replaced by
+    /// N₀ f(z) f(z_Q) cos k₀X (`finite_depth`).
     pub fn field_at(&self, mesh: &SectionMesh, water: &Water, p: [f64; 2]) -> [Complex64; 3] {
         let k = match self.frequency {
-            Frequency::Finite(omega) => Some(water.wave_number(omega)),
+            Frequency::Finite(omega) => Some(omega * omega / water.gravity),
             Frequency::Infinite => None,
         };
         let lid: &[Panel] = if k.is_some() { &mesh.lid } else { &[] };
         let sources: Vec<&Panel> = mesh.body.iter().chain(lid.iter()).collect();
         let mut out = [Complex64::new(0.0, 0.0); 3];
-        for (s, inf) in self
-            .sources
-            .iter()
-            .zip(influence_row(k, p, &sources, None, None))
-        {
-            out[0] += s * inf.value;
-            out[1] += s * inf.d_dy;
-            out[2] += s * inf.d_dz;
+        let row = influence_row(k, p, &sources, None, None);
+        let Some(h) = water.depth.metres() else {
+            for (s, inf) in self.sources.iter().zip(row) {
+                out[0] += s * inf.value;
+                out[1] += s * inf.d_dy;
+                out[2] += s * inf.d_dz;
+            }
+            return out;
+        };
+        let correction = DepthCorrection::new(k, h, Reach::of_panels(&sources).including(p));
+        let rows = [(p, None), (p, Some([1.0, 0.0])), (p, Some([0.0, 1.0]))];
+        let real = correction.influence_matrix(&rows, &sources);
+        let moments = correction.wave_moments(&sources);
+        let (n0, k0) = (
+            correction.propagating_factor(),
+            correction.wave_number().unwrap_or(0.0),
+        );
+        let [f, df] = correction.depth_factor(p[1]);
+        let (c, sn) = ((k0 * p[0]).cos(), (k0 * p[0]).sin());
+        let imaginary = [2.0 * n0 * f * c, -2.0 * n0 * f * k0 * sn, 2.0 * n0 * df * c];
+        for (j, (s, inf)) in self.sources.iter().zip(row).enumerate() {
+            let deep = [inf.value.re, inf.d_dy.re, inf.d_dz.re];
+            for (r, o) in out.iter_mut().enumerate() {
+                *o += s * Complex64::new(deep[r] + real[(r, j)], imaginary[r] * moments[j]);
+            }
         }
         out
     }

@@ -256,6 +256,7 @@ impl<'a> StripModel<'a> {
                 heading: condition.heading,
                 speed: condition.speed,
                 x_mid: self.midship(),
+                depth: self.water.depth.metres(),
             },
             raw.abs() < floor,
         )
@@ -292,8 +293,9 @@ impl<'a> StripModel<'a> {
     /// each distinct contour integrated once (stations sharing a contour,
     /// e.g. a parallel middle body, share F).
     fn station_froude_krylov(&self, k: f64, beta: f64) -> Vec<f64> {
-        self.sections
-            .per_shape(|s| station_integral(self.shapes[s].as_ref(), k, beta))
+        self.sections.per_shape(|s| {
+            station_integral(self.shapes[s].as_ref(), k, beta, self.water.depth.metres())
+        })
     }
 
     /// Generalized coefficients from the sectional quantities.

@@ -38,6 +38,8 @@ pub struct Encounter {
     pub speed: f64,
     /// Phase origin of the wave (midship), m from the AP.
     pub x_mid: f64,
+    /// Water depth h, m (None: deep).
+    pub depth: Option<f64>,
 }
 
 impl Encounter {
@@ -155,7 +157,7 @@ pub fn relative_motion_sectional_diffraction(
         .zip(&hull.stations)
         .map(|(shape, s)| match shape {
             Some(shape) if s.beam() > 0.0 => {
-                froude_krylov_integral(shape, e.wavenumber, 0.0) / s.beam()
+                froude_krylov_integral(shape, e.wavenumber, 0.0, e.depth) / s.beam()
             }
             _ => 0.0,
         })

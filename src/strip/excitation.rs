@@ -2,11 +2,12 @@
 //!
 //! ```text
 //! E_k^FK = ρ g ζ_a ∫ ψ_k(x) e^{−ikx cos β} F(x) dx,
-//! F(x) = −∮_C e^{kz} e^{−iky sin β} n₃ dl     (exact contour, per station)
+//! F(x) = −∮_C f(z) e^{−iky sin β} n₃ dl     (exact contour, per station)
 //! ```
 //!
 //! for the incident wave ζ = ζ_a exp(i(ω_e t − k x' cos β − k y sin β)),
-//! with x' = x − x_mid measured from midship (x_mid = L_pp/2): the phase
+//! f(z) the depth factor (e^{kz} in deep water, cosh k(z+h)/cosh kh in
+//! depth h), with x' = x − x_mid measured from midship (x_mid = L_pp/2): the phase
 //! origin of the incident wave is midship (docs/theory.md §1.3; positions
 //! stay measured from the AP), so that E_k → ρ g ∫ B ψ_k dx as the waves
 //! get long (the error is of first order in k: a real −ρ g k ∫ ψ_k A dx and
@@ -51,17 +52,28 @@ pub fn froude_krylov_sectional(
         .collect()
 }
 
-/// F(x) of every station for wavenumber `k` and heading `beta`.
-pub fn station_integrals(shapes: &[Option<SectionShape>], k: f64, beta: f64) -> Vec<f64> {
+/// F(x) of every station for wavenumber `k` and heading `beta` in water
+/// of depth `depth` (None: deep).
+pub fn station_integrals(
+    shapes: &[Option<SectionShape>],
+    k: f64,
+    beta: f64,
+    depth: Option<f64>,
+) -> Vec<f64> {
     shapes
         .iter()
-        .map(|s| station_integral(s.as_ref(), k, beta))
+        .map(|s| station_integral(s.as_ref(), k, beta, depth))
         .collect()
 }
 
 /// F(x) of one station (0 without immersed contour).
-pub fn station_integral(shape: Option<&SectionShape>, k: f64, beta: f64) -> f64 {
-    shape.map_or(0.0, |s| froude_krylov_integral(s, k, beta.sin()))
+pub fn station_integral(
+    shape: Option<&SectionShape>,
+    k: f64,
+    beta: f64,
+    depth: Option<f64>,
+) -> f64 {
+    shape.map_or(0.0, |s| froude_krylov_integral(s, k, beta.sin(), depth))
 }
 
 /// The contour of every station as a [`SectionShape`] (None when empty).
@@ -84,7 +96,7 @@ pub fn froude_krylov_excitation(
     water: &Water,
 ) -> Vec<Complex64> {
     let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
-    let f = station_integrals(&station_shapes(hull), k, beta);
+    let f = station_integrals(&station_shapes(hull), k, beta, water.depth.metres());
     let phase = incident_phase(k, beta, x_mid, &q.x);
     let sampler = PchipSampler::new(xs, &q.x);
     let p = froude_krylov_sectional(&sampler, &f, &phase, water);

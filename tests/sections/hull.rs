@@ -87,7 +87,8 @@ fn haskind_window_equals_the_integral_on_each_mesh() {
             let solution = solver
                 .heave_solutions(&shape, Frequency::Finite(omega), &ship.water)
                 .expect("solves");
-            let expected = solution.combine(|r, m| haskind_integral(m, &r.potential, k, sin_beta));
+            let expected =
+                solution.combine(|r, m| haskind_integral(m, &r.potential, k, sin_beta, None));
             assert!(
                 (window[f] - expected).norm() <= 1e-10 * expected.norm().max(1e-30),
                 "station {s}, ω = {omega}: {} vs {expected}",

@@ -6,6 +6,7 @@ mod diffraction;
 mod e1;
 mod eigenfunction;
 mod experiments;
+mod finite_depth;
 mod finite_depth_source;
 mod high_frequency;
 mod hull;

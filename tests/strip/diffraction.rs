@@ -51,6 +51,7 @@ fn haskind_route_equals_strip_sum_of_direct_diffraction() {
             heading: std::f64::consts::FRAC_PI_2,
             speed: 0.0,
             x_mid: 50.0,
+            depth: None,
         };
         let haskind = diffraction_excitation(&q, &sections, &e, &water);
         let direct_at_stations: Vec<Complex64> = hull
@@ -120,6 +121,7 @@ fn rigid_pitch_diffraction_has_the_stf_speed_factor() {
         heading: beta,
         speed: u,
         x_mid: 50.0,
+        depth: None,
     };
     let engine = diffraction_excitation(&q, &sections, &e, &water);
     let f = sectional_diffraction(&q, &sections, &e, &water);
@@ -172,6 +174,7 @@ fn relative_motion_route_approaches_haskind_in_long_waves() {
                 heading: std::f64::consts::FRAC_PI_2,
                 speed: 0.0,
                 x_mid: 50.0,
+                depth: None,
             };
             let r1 = diffraction_excitation(&q, &sections, &e, &water)[0];
             let r2 = relative_motion_diffraction_excitation(&q, hull, &table, &e)[0];
