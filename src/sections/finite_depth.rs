@@ -316,76 +316,84 @@ impl DepthCorrection {
     }
 
     /// The influence of every source panel and its centreplane mirror,
-    /// ∫_{j ∪ j'} (ln r_b + Re D) ds, at every point of `rows`: the value
-    /// where the row's direction is None, the derivative along it
-    /// otherwise. Rows × sources.
-    pub fn influence_matrix(
+    /// ∫_{j ∪ j'} (ln r_b + Re D) ds, at every collocation point: its
+    /// derivative along the point's direction (one row per point, in
+    /// `derivative`) and, for the points that ask for it, its value (one
+    /// row per such point, in order, in `value`).
+    ///
+    /// Per point and node one exponential e^{k(z+h)} (cosh, sinh and
+    /// e^{kz} follow) and one sine–cosine; per panel vertex and node one
+    /// exponential e^{kz_Q} and one sine–cosine (shared by the panels
+    /// meeting there); the sum over the nodes is one matrix product.
+    ///
+    /// The bottom images' logarithms depend on the mesh and the depth
+    /// only: `bottom` may give them already computed ([`bottom_images`]).
+    pub fn influences(
         &self,
-        rows: &[([f64; 2], Option<[f64; 2]>)],
+        points: &[CollocationPoint],
         sources: &[&Panel],
-    ) -> Mat<f64> {
+        bottom: Option<&Influences>,
+    ) -> Influences {
         let h = self.depth;
-        let (n_rows, n_sources, m) = (rows.len(), sources.len(), self.nodes.len());
+        let (n_points, n_sources, m) = (points.len(), sources.len(), self.nodes.len());
         let poles = usize::from(self.poles.is_some()) * 2;
         let rank = 2 * m + poles;
-        // Field factors (rows × rank) and source moments (rank × sources).
-        let mut field = Mat::<f64>::zeros(n_rows, rank);
-        let mut moments = Mat::<f64>::zeros(rank, n_sources);
-        for (j, panel) in sources.iter().enumerate() {
-            for (i, n) in self.nodes.iter().enumerate() {
-                let up = exponential_moment(panel, n.k, n.k);
-                let below = exponential_moment(panel, -n.k, n.k);
-                moments[(2 * i, j)] = 0.5 * ((n.k * h).exp() * up + (-n.k * h).exp() * below).re;
-                moments[(2 * i + 1, j)] = up.re;
-            }
-            if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
-                moments[(2 * m, j)] = exponential_moment(panel, k, k).re;
-            }
-        }
-        if self.poles.is_some() {
-            for (j, v) in self.wave_moments(sources).into_iter().enumerate() {
-                moments[(2 * m + 1, j)] = v;
-            }
-        }
-        let lengths: Vec<f64> = sources.iter().map(|p| p.length()).collect();
-        let constant: f64 = self.nodes.iter().map(|n| n.constant).sum::<f64>() + self.constant_tail;
-        let mut out = Mat::<f64>::zeros(n_rows, n_sources);
-        for (r, &(p, direction)) in rows.iter().enumerate() {
-            let directional = |value: f64, d_dy: f64, d_dz: f64| match direction {
-                None => value,
-                Some([ny, nz]) => ny * d_dy + nz * d_dz,
-            };
+        let n_values = points.iter().filter(|p| p.value).count();
+        // Field factors (derivative rows, then value rows) × rank, and
+        // source moments rank × sources.
+        let mut field = Mat::<f64>::zeros(n_points + n_values, rank);
+        let moments = self.source_moments(sources, rank);
+        let mut value_row = n_points;
+        for (r, point) in points.iter().enumerate() {
+            let ([y, z], [ny, nz]) = (point.point, point.direction);
             for (i, n) in self.nodes.iter().enumerate() {
                 let k = n.k;
-                let (c, s) = ((k * p[0]).cos(), (k * p[0]).sin());
-                let (ch, sh) = ((k * (p[1] + h)).cosh(), (k * (p[1] + h)).sinh());
-                let e = (k * p[1]).exp();
-                field[(r, 2 * i)] = 2.0 * n.bottom * directional(c * ch, -k * s * ch, k * c * sh);
-                field[(r, 2 * i + 1)] = 2.0 * n.surface * directional(c * e, -k * s * e, k * c * e);
+                let (s, c) = (k * y).sin_cos();
+                let up = (k * (z + h)).exp();
+                let down = 1.0 / up;
+                let (ch, sh) = (0.5 * (up + down), 0.5 * (up - down));
+                let e = (k * z).exp();
+                field[(r, 2 * i)] = 2.0 * n.bottom * k * (-ny * s * ch + nz * c * sh);
+                field[(r, 2 * i + 1)] = 2.0 * n.surface * k * e * (-ny * s + nz * c);
+                if point.value {
+                    field[(value_row, 2 * i)] = 2.0 * n.bottom * c * ch;
+                    field[(value_row, 2 * i + 1)] = 2.0 * n.surface * c * e;
+                }
             }
             if let (Some([c_k, c_0]), Some(k), Some(k0)) = (self.poles, self.k_deep, self.k0) {
-                let (c, s, e) = ((k * p[0]).cos(), (k * p[0]).sin(), (k * p[1]).exp());
-                field[(r, 2 * m)] = 4.0 * c_k * directional(c * e, -k * s * e, k * c * e);
-                let [f, df] = self.depth_factor(p[1]);
-                let (c, s) = ((k0 * p[0]).cos(), (k0 * p[0]).sin());
+                let (s, c) = (k * y).sin_cos();
+                let e = 4.0 * c_k * (k * z).exp();
+                field[(r, 2 * m)] = e * k * (-ny * s + nz * c);
+                let [f, df] = self.depth_factor(z);
+                let (s, c) = (k0 * y).sin_cos();
                 let scale = -2.0 * c_0 * self.propagating / std::f64::consts::PI;
-                field[(r, 2 * m + 1)] = scale * directional(c * f, -k0 * s * f, c * df);
-            }
-            // The constant term and the bottom image's logarithms.
-            for (j, panel) in sources.iter().enumerate() {
-                let mut entry = match direction {
-                    None => 2.0 * constant * lengths[j],
-                    Some(_) => 0.0,
-                };
-                for image in [**panel, panel.mirrored_in_centreplane()] {
-                    let reflected = Panel {
-                        a: [image.a[0], -2.0 * h - image.a[1]],
-                        b: [image.b[0], -2.0 * h - image.b[1]],
-                    };
-                    let log = reflected.log_integral(p, false);
-                    entry += directional(log.value, log.d_dy, log.d_dz);
+                field[(r, 2 * m + 1)] = scale * (-ny * k0 * s * f + nz * c * df);
+                if point.value {
+                    field[(value_row, 2 * m)] = e * (k * y).cos();
+                    field[(value_row, 2 * m + 1)] = scale * c * f;
                 }
-                out[(r, j)] = entry;
+            }
+            if point.value {
+                value_row += 1;
+            }
+        }
+        let mut out = Mat::<f64>::zeros(n_points + n_values, n_sources);
+        let computed;
+        let bottom = match bottom {
+            Some(b) => b,
+            None => {
+                computed = bottom_images(h, points, sources);
+                &computed
+            }
+        };
+        let constant: f64 = self.nodes.iter().map(|n| n.constant).sum::<f64>() + self.constant_tail;
+        for j in 0..n_sources {
+            let length = sources[j].length();
+            for r in 0..n_points {
+                out[(r, j)] = bottom.derivative[(r, j)];
+            }
+            for r in 0..n_values {
+                out[(n_points + r, j)] = bottom.value[(r, j)] + 2.0 * constant * length;
             }
         }
         faer::linalg::matmul::matmul(
@@ -396,8 +404,127 @@ impl DepthCorrection {
             1.0,
             faer::Par::Seq,
         );
-        out
+        Influences {
+            derivative: out.subrows(0, n_points).to_owned(),
+            value: out.subrows(n_points, n_values).to_owned(),
+        }
     }
+
+    /// The source moments, rank × sources: per node ∫ cosh k(z_Q+h)
+    /// cos(k y_Q) ds and ∫ e^{k z_Q} cos(k y_Q) ds, then the poles'
+    /// ∫ e^{K z_Q} cos(K y_Q) ds and v̂_j. Vertices shared by consecutive
+    /// panels are evaluated once.
+    fn source_moments(&self, sources: &[&Panel], rank: usize) -> Mat<f64> {
+        let h = self.depth;
+        let m = self.nodes.len();
+        let mut moments = Mat::<f64>::zeros(rank, sources.len());
+        let depth_exponentials: Vec<[f64; 2]> =
+            self.nodes.iter().map(|n| [(n.k * h).exp(), (-n.k * h).exp()]).collect();
+        // (vertex, e^{k z}, cos k y + i sin k y) of the previous panel's end.
+        let mut previous: Vec<([f64; 2], f64, Complex64)> = Vec::new();
+        let mut current: Vec<([f64; 2], f64, Complex64)> = Vec::with_capacity(m);
+        let at = |v: [f64; 2], k: f64| {
+            let (s, c) = (k * v[0]).sin_cos();
+            (v, (k * v[1]).exp(), Complex64::new(c, s))
+        };
+        for (j, panel) in sources.iter().enumerate() {
+            let shared = previous.first().is_some_and(|(v, _, _)| *v == panel.a);
+            current.clear();
+            let length = panel.length();
+            for (i, n) in self.nodes.iter().enumerate() {
+                let k = n.k;
+                let (_, ea, ca) = if shared { previous[i] } else { at(panel.a, k) };
+                let b = at(panel.b, k);
+                current.push(b);
+                let (_, eb, cb) = b;
+                let d_up =
+                    Complex64::new(k * (panel.b[1] - panel.a[1]), k * (panel.b[0] - panel.a[0]));
+                let d_down = Complex64::new(-d_up.re, d_up.im);
+                let up = length * exp_mean(d_up, ea * ca, eb * cb);
+                let below = length * exp_mean(d_down, ca / ea, cb / eb);
+                let [grow, decay] = depth_exponentials[i];
+                moments[(2 * i, j)] = 0.5 * (grow * up + decay * below).re;
+                moments[(2 * i + 1, j)] = up.re;
+            }
+            std::mem::swap(&mut previous, &mut current);
+            // `previous` holds panel.b for the next panel's start.
+            for entry in previous.iter_mut() {
+                entry.0 = panel.b;
+            }
+            if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
+                moments[(2 * m, j)] = exponential_moment(panel, k, k).re;
+            }
+        }
+        if self.poles.is_some() {
+            for (j, v) in self.wave_moments(sources).into_iter().enumerate() {
+                moments[(2 * m + 1, j)] = v;
+            }
+        }
+        moments
+    }
+}
+
+/// The bottom images' logarithms ∫_{j ∪ j'} ln r_b ds in depth `depth`
+/// at `points` (derivative rows, value rows as in
+/// [`DepthCorrection::influences`]): the reflection of each panel and of
+/// its centreplane mirror in z = −h, in closed form
+/// ([`Panel::log_integral`]). Independent of the frequency.
+pub fn bottom_images(depth: f64, points: &[CollocationPoint], sources: &[&Panel]) -> Influences {
+    let h = depth;
+    let n_values = points.iter().filter(|p| p.value).count();
+    let images: Vec<[Panel; 2]> = sources
+        .iter()
+        .map(|panel| {
+            let reflect = |p: &Panel| Panel {
+                a: [p.a[0], -2.0 * h - p.a[1]],
+                b: [p.b[0], -2.0 * h - p.b[1]],
+            };
+            [reflect(panel), reflect(&panel.mirrored_in_centreplane())]
+        })
+        .collect();
+    let mut derivative = Mat::<f64>::zeros(points.len(), sources.len());
+    let mut value = Mat::<f64>::zeros(n_values, sources.len());
+    let mut value_row = 0;
+    for (r, point) in points.iter().enumerate() {
+        let [ny, nz] = point.direction;
+        for (j, pair) in images.iter().enumerate() {
+            let (mut v, mut d) = (0.0, 0.0);
+            for image in pair {
+                let log = image.log_integral(point.point, false);
+                v += log.value;
+                d += ny * log.d_dy + nz * log.d_dz;
+            }
+            derivative[(r, j)] = d;
+            if point.value {
+                value[(value_row, j)] = v;
+            }
+        }
+        if point.value {
+            value_row += 1;
+        }
+    }
+    Influences { derivative, value }
+}
+
+/// A point where [`DepthCorrection::influences`] is wanted: the derivative
+/// along `direction` and, if `value`, the value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CollocationPoint {
+    /// (y, z), m.
+    pub point: [f64; 2],
+    /// Unit direction of the derivative row.
+    pub direction: [f64; 2],
+    /// Whether the value row is wanted too.
+    pub value: bool,
+}
+
+/// The rows of [`DepthCorrection::influences`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Influences {
+    /// Derivative rows, one per point.
+    pub derivative: Mat<f64>,
+    /// Value rows, one per point that asked for it.
+    pub value: Mat<f64>,
 }
 
 /// 2/(k − K) − 1/k (−1/k at ω = ∞).

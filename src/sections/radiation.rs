@@ -67,7 +67,7 @@
 //! heave amplitude on each side, |A_w| = K |2π C|.
 
 use super::assembly::{lid_logarithmic_row, RowAssembly};
-use super::finite_depth::{DepthCorrection, Reach};
+use super::finite_depth::{bottom_images, CollocationPoint, DepthCorrection, Influences, Reach};
 use super::geometry::SectionMesh;
 use super::influence::{influence_row, logarithmic_row_into, LogScratch, RowScratch, SourceSet};
 use super::lid_block::LidLogBlock;
@@ -274,6 +274,7 @@ impl SymmetricSolution {
                     &mut potential_factors,
                     &mut column_factors,
                 ],
+                rankine.and_then(|r| r.bottom.as_ref()),
             );
             propagating_factor = correction.propagating_factor();
         }
@@ -359,30 +360,24 @@ fn add_depth_correction(
     matrix: &mut Mat<f64>,
     potential: &mut [f64],
     factors: [&mut Vec<f64>; 3],
+    bottom: Option<&(f64, Influences)>,
 ) {
     let nb = mesh.body.len();
     let sources: Vec<&Panel> = mesh.body.iter().chain(lid).collect();
     let n = sources.len();
-    let mut rows: Vec<([f64; 2], Option<[f64; 2]>)> = sources
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            (
-                p.midpoint(),
-                Some(if i < nb { p.normal() } else { [0.0, 1.0] }),
-            )
-        })
-        .collect();
-    rows.extend(mesh.body.iter().map(|p| (p.midpoint(), None)));
-    let influence = correction.influence_matrix(&rows, &sources);
+    let rows = collocation_points(mesh, lid);
+    let cached = bottom
+        .filter(|(h, _)| *h == correction.depth())
+        .map(|(_, b)| b);
+    let influence = correction.influences(&rows, &sources, cached);
     for i in 0..n {
         for j in 0..n {
-            matrix[(i, j)] += influence[(i, j)];
+            matrix[(i, j)] += influence.derivative[(i, j)];
         }
     }
     for i in 0..nb {
         for j in 0..n {
-            potential[i * n + j] += influence[(n + i, j)];
+            potential[i * n + j] += influence.value[(i, j)];
         }
     }
     let [row_factors, potential_factors, column_factors] = factors;
@@ -391,15 +386,31 @@ fn add_depth_correction(
         correction.propagating_factor(),
         correction.wave_number().unwrap_or(0.0),
     );
-    for (i, &(p, direction)) in rows[..n].iter().enumerate() {
+    for (i, row) in rows.iter().enumerate() {
+        let (p, [ny, nz]) = (row.point, row.direction);
         let [f, df] = correction.depth_factor(p[1]);
         let (c, s) = ((k0 * p[0]).cos(), (k0 * p[0]).sin());
-        let [ny, nz] = direction.unwrap_or([0.0, 1.0]);
         row_factors[i] = 2.0 * n0 * (nz * df * c - ny * f * k0 * s);
         if i < nb {
             potential_factors[i] = 2.0 * n0 * f * c;
         }
     }
+}
+
+/// The collocation points of the finite-depth rows: every body midpoint
+/// (normal derivative and value), every lid midpoint (∂/∂z).
+fn collocation_points(mesh: &SectionMesh, lid: &[Panel]) -> Vec<CollocationPoint> {
+    let nb = mesh.body.len();
+    mesh.body
+        .iter()
+        .chain(lid)
+        .enumerate()
+        .map(|(i, p)| CollocationPoint {
+            point: p.midpoint(),
+            direction: if i < nb { p.normal() } else { [0.0, 1.0] },
+            value: i < nb,
+        })
+        .collect()
 }
 
 /// c_i of the rank-one imaginary part c vᵀ of the influence matrix at a
@@ -447,8 +458,16 @@ impl HeaveRadiation {
             return out;
         };
         let correction = DepthCorrection::new(k, h, Reach::of_panels(&sources).including(p));
-        let rows = [(p, None), (p, Some([1.0, 0.0])), (p, Some([0.0, 1.0]))];
-        let real = correction.influence_matrix(&rows, &sources);
+        let rows = [[1.0, 0.0], [0.0, 1.0]].map(|direction| CollocationPoint {
+            point: p,
+            direction,
+            value: direction[0] == 1.0,
+        });
+        let influence = correction.influences(&rows, &sources, None);
+        let real = |r: usize, j: usize| match r {
+            0 => influence.value[(0, j)],
+            _ => influence.derivative[(r - 1, j)],
+        };
         let moments = correction.wave_moments(&sources);
         let (n0, k0) = (
             correction.propagating_factor(),
@@ -460,7 +479,7 @@ impl HeaveRadiation {
         for (j, (s, inf)) in self.sources.iter().zip(row).enumerate() {
             let deep = [inf.value.re, inf.d_dy.re, inf.d_dz.re];
             for (r, o) in out.iter_mut().enumerate() {
-                *o += s * Complex64::new(deep[r] + real[(r, j)], imaginary[r] * moments[j]);
+                *o += s * Complex64::new(deep[r] + real(r, j), imaginary[r] * moments[j]);
             }
         }
         out
@@ -478,6 +497,9 @@ pub struct RankineInfluence {
     /// row of equal lid panels, zero for the body sources:
     /// [`lid_logarithmic_row`]).
     entries: Vec<[f64; 3]>,
+    /// In finite depth h: h and the bottom images' logarithms of the same
+    /// rows ([`bottom_images`]).
+    bottom: Option<(f64, Influences)>,
 }
 
 impl RankineInfluence {
@@ -499,7 +521,24 @@ impl RankineInfluence {
                 }
             }
         }
-        RankineInfluence { entries }
+        RankineInfluence {
+            entries,
+            bottom: None,
+        }
+    }
+
+    /// [`RankineInfluence::new`] with, in water of finite `depth` (m), the
+    /// bottom images' logarithms too.
+    pub fn with_depth(mesh: &SectionMesh, depth: Option<f64>) -> RankineInfluence {
+        let mut r = RankineInfluence::new(mesh);
+        r.bottom = depth.map(|h| {
+            let sources: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
+            (
+                h,
+                bottom_images(h, &collocation_points(mesh, &mesh.lid), &sources),
+            )
+        });
+        r
     }
 }
 

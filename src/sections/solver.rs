@@ -249,8 +249,11 @@ impl SectionSolver {
         let coarse_mesh = self.mesh_of(shape, request);
         let fine_mesh = coarse_mesh.refined();
         let finite = matches!(frequency, Frequency::Finite(_));
-        let logs =
-            |key: MeshKey, mesh: &SectionMesh| cache.filter(|_| finite).map(|c| c.get(key, mesh));
+        let logs = |key: MeshKey, mesh: &SectionMesh| {
+            cache
+                .filter(|_| finite)
+                .map(|c| c.get(key, mesh, water.depth.metres()))
+        };
         let fine_logs = logs(MeshKey::fine(request), &fine_mesh);
         let fine =
             HeaveRadiation::with_rankine(&fine_mesh, frequency, water, fine_logs.as_deref())?;
@@ -351,12 +354,19 @@ impl RankineCache {
 
     /// The influences of `mesh` (whose key is `key`), computed on first
     /// request.
-    pub fn get(&self, key: MeshKey, mesh: &SectionMesh) -> std::sync::Arc<RankineInfluence> {
+    /// In finite depth (`depth`, m) the bottom images' logarithms are
+    /// cached with them (a cache serves one depth).
+    pub fn get(
+        &self,
+        key: MeshKey,
+        mesh: &SectionMesh,
+        depth: Option<f64>,
+    ) -> std::sync::Arc<RankineInfluence> {
         if let Some((_, r)) = self.lock().iter().find(|(k, _)| *k == key) {
             return r.clone();
         }
         // Computed outside the lock; a concurrent duplicate is identical.
-        let r = std::sync::Arc::new(RankineInfluence::new(mesh));
+        let r = std::sync::Arc::new(RankineInfluence::with_depth(mesh, depth));
         let mut entries = self.lock();
         if let Some((_, existing)) = entries.iter().find(|(k, _)| *k == key) {
             return existing.clone();
