@@ -6,7 +6,7 @@
 //! the section stage is cheap) and the Great Lakes 1000- and 730-footers as
 //! shipped (18 conditions, 6 flexible modes, the default wave-frequency
 //! grid of each condition with its refinement), the assessment and its
-//! rendering separately.
+//! rendering separately; and the 1000-footer at h/T = 2 (`--water-depth`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use springing::assessment::Assessment;
@@ -65,6 +65,17 @@ fn full_run(c: &mut Criterion) {
         group.bench_function(format!("render every output file ({stem})"), |b| {
             b.iter(|| springing::report::run::outputs(&a).expect("renders"))
         });
+        if stem == "great-lakes-1000ft" {
+            // The same file at h/T = 2 (Lake Erie's mean depth for this draft).
+            let draft = ship.hull.as_ref().expect("hull").draft;
+            let shallow = ship
+                .clone()
+                .at_depth(Some(2.0 * draft), "--water-depth")
+                .expect("valid depth");
+            group.bench_function(format!("{stem} at h/T = 2"), |b| {
+                b.iter(|| Assessment::new(&shallow, &|_, _, _| {}).expect("runs"))
+            });
+        }
     }
     group.finish();
 }

@@ -5,7 +5,8 @@
 //! grading makes 44 and 22 on this 16-chord contour; lid; Richardson): cold (every
 //! influence computed) and as in a hull sweep (the frequency-independent
 //! logarithmic influences of the meshes cached); the same below the
-//! grading onset (ω²B/(2g) = 1, equal body panels 32 + 16); and its parts:
+//! grading onset (ω²B/(2g) = 1, equal body panels 32 + 16); the first in
+//! water of depth h/T = 2; and its parts:
 //! the Green function, one E1 evaluation, one dense solve.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -30,7 +31,25 @@ fn cold_and_in_a_sweep(
     shape: &SectionShape,
     frequency: Frequency,
 ) {
-    let water = springing::water::Water::deep(1000.0, 9.81);
+    in_water(
+        c,
+        name,
+        solver,
+        shape,
+        frequency,
+        springing::water::Water::deep(1000.0, 9.81),
+    );
+}
+
+/// [`cold_and_in_a_sweep`] in `water`.
+fn in_water(
+    c: &mut Criterion,
+    name: &str,
+    solver: &SectionSolver,
+    shape: &SectionShape,
+    frequency: Frequency,
+    water: springing::water::Water,
+) {
     c.bench_function(name, |b| {
         b.iter(|| {
             solver
@@ -69,6 +88,17 @@ fn section(c: &mut Criterion) {
         &solver,
         &shape,
         low,
+    );
+    // Finite depth h/T = 2 (the draft B/3.5), at ω²B/(2g) = 6.
+    let shallow = springing::water::Water::deep(1000.0, g)
+        .with_depth(springing::water::Depth::Finite(2.0 * beam / 3.5));
+    in_water(
+        c,
+        "section_heave_depth_h_over_t_2",
+        &solver,
+        &shape,
+        frequency,
+        shallow,
     );
     // The dense solve alone, on the fine mesh's unknowns (60).
     let water = springing::water::Water::deep(1000.0, g);
@@ -171,6 +201,20 @@ fn whole_hull(c: &mut Criterion) {
                 &hull,
                 &omega,
                 &springing::water::Water::deep(1025.0, 9.81),
+                &solver,
+                &|_, _| {},
+            )
+            .expect("solves")
+        })
+    });
+    let shallow = springing::water::Water::deep(1025.0, 9.81)
+        .with_depth(springing::water::Depth::Finite(2.0 * draft));
+    group.bench_function("lewis_40x200_depth_h_over_t_2", |b| {
+        b.iter(|| {
+            springing::sections::hull::HullSections::new(
+                &hull,
+                &omega,
+                &shallow,
                 &solver,
                 &|_, _| {},
             )

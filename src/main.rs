@@ -94,6 +94,10 @@ struct SectionsArgs {
     /// multipoles on a close-fit conformal map of each station.
     #[arg(long, value_enum, default_value_t = SectionMethod::CloseFit)]
     method: SectionMethod,
+    /// Water depth, m (default: deep water); at least 5 % of the draft
+    /// below the keel.
+    #[arg(long, allow_hyphen_values = true)]
+    water_depth: Option<f64>,
 }
 
 /// The arguments of `springing coefficients`.
@@ -110,6 +114,10 @@ struct CoefficientsArgs {
     /// JSON on stdout instead of a table.
     #[arg(long)]
     json: bool,
+    /// Water depth, m (default: deep water); at least 5 % of the draft
+    /// below the keel.
+    #[arg(long, allow_hyphen_values = true)]
+    water_depth: Option<f64>,
 }
 
 /// The arguments of `springing run`.
@@ -132,6 +140,10 @@ struct RunArgs {
     /// exceed this, GB.
     #[arg(long, default_value_t = 1.0, value_parser = positive_number)]
     max_output_gb: f64,
+    /// Water depth, m (default: deep water); at least 5 % of the draft
+    /// below the keel.
+    #[arg(long, allow_hyphen_values = true)]
+    water_depth: Option<f64>,
 }
 
 /// The arguments of `springing validate`.
@@ -180,6 +192,19 @@ fn usage(e: springing::FieldError) -> springing::Error {
     springing::Error::Usage(e)
 }
 
+/// `ship` in water of depth `--water-depth` (deep if absent), the flag's
+/// mistakes as command-line errors.
+fn at_depth(ship: Ship, depth: Option<f64>) -> Result<Ship, springing::Error> {
+    ship.at_depth(depth, "--water-depth").map_err(|e| match e {
+        springing::InputError::Invalid { mut errors, .. }
+            if errors.len() == 1 && errors[0].field == "--water-depth" =>
+        {
+            usage(errors.remove(0))
+        }
+        other => other.into(),
+    })
+}
+
 /// Checks that files can be written in `dir` (created if needed) before the
 /// run computes anything.
 fn check_writable(dir: &std::path::Path) -> Result<(), springing::Error> {
@@ -212,8 +237,9 @@ fn assess(args: RunArgs) -> Result<String, springing::Error> {
         all_stations,
         max_memory_gb,
         max_output_gb,
+        water_depth,
     } = args;
-    let ship = Ship::from_file(&file)?;
+    let ship = at_depth(Ship::from_file(&file)?, water_depth)?;
     let dir =
         out.unwrap_or_else(|| PathBuf::from("reports").join(file.file_stem().unwrap_or_default()));
     let options = springing::assessment::Options {
@@ -327,8 +353,12 @@ fn sections(args: SectionsArgs) -> Result<String, springing::Error> {
         omega_max,
         count,
         method,
+        water_depth,
     } = args;
-    let ship = Ship::from_file(&file)?;
+    let ship = at_depth(Ship::from_file(&file)?, water_depth)?;
+    for w in &ship.warnings {
+        let _ = writeln!(std::io::stderr(), "warning: {w}");
+    }
     let grid = springing::ship::FrequencyGrid::new(
         omega_min,
         omega_max,
@@ -337,6 +367,13 @@ fn sections(args: SectionsArgs) -> Result<String, springing::Error> {
     )
     .map_err(usage)?;
     let hull = ship.hull_or_error()?;
+    if method == SectionMethod::Multipole && !ship.water.is_deep() {
+        return Err(usage(springing::FieldError::new(
+            "--method",
+            "multipole",
+            "the close-fit method in finite depth (the multipole expansions are deep-water only); drop --method or --water-depth",
+        )));
+    }
     if method == SectionMethod::Multipole {
         let omega = grid.values();
         let stations = multipole_stations(hull, omega, &ship.water, &progress)?;
@@ -370,8 +407,9 @@ fn coefficients(args: CoefficientsArgs) -> Result<String, springing::Error> {
         speed_knots,
         heading_deg,
         json,
+        water_depth,
     } = args;
-    let ship = Ship::from_file(&file)?;
+    let ship = at_depth(Ship::from_file(&file)?, water_depth)?;
     ship.hull_or_error()?;
     let first = ship.conditions.first().copied();
     let speed = speed_knots.or(first.map(|c| c.speed_knots)).unwrap_or(0.0);

@@ -36,6 +36,7 @@
 //!   alongside.
 
 pub mod checks;
+pub mod depth_study;
 pub mod grid;
 pub mod plan;
 pub mod resources;
@@ -82,6 +83,8 @@ pub struct Timings {
     pub responses: f64,
     /// Sea states and fatigue.
     pub statistics: f64,
+    /// The wet modes at the study's depths ([`depth_study`]).
+    pub depth_study: f64,
 }
 
 /// Where a condition's wave-frequency grid came from.
@@ -148,6 +151,9 @@ pub struct Assessment {
     pub sections: HullSections,
     /// Wet modes (zero speed), every mode.
     pub wet: Vec<WetMode>,
+    /// The rigid and 2-node wet modes from h/T = 1.2 to deep water
+    /// ([`depth_study`]; None without a 2-node mode).
+    pub wet_by_depth: Option<Vec<depth_study::DepthWetModes>>,
     /// J_n per mode (1 if off).
     pub added_mass_factors: Vec<f64>,
     /// Cut positions of the bending moment and shear, m from the AP.
@@ -352,6 +358,15 @@ impl Assessment {
         warnings.extend(grids.warnings.iter().cloned());
 
         let t = Instant::now();
+        let wet_by_depth = match model.wet.iter().find(|w| w.kind.is_two_node()) {
+            Some(w2) => {
+                depth_study::wet_modes_by_depth(ship, &modes, w2.omega, &options.section_solver)?
+            }
+            None => None,
+        };
+        timings.depth_study = t.elapsed().as_secs_f64();
+
+        let t = Instant::now();
         let responses = responses(ship, &modes, &model, &plan, &grids, &|d, n| {
             progress(Stage::Responses, d, n)
         });
@@ -385,6 +400,7 @@ impl Assessment {
             modes,
             sections,
             wet,
+            wet_by_depth,
             added_mass_factors,
             cuts,
             midship_cut,

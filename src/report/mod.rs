@@ -27,6 +27,10 @@ pub struct Provenance {
     pub input_sha256: String,
     /// Conventions text.
     pub conventions: String,
+    /// Water depth h, m (None: deep water).
+    pub water_depth: Option<f64>,
+    /// The water in words: density, gravity and depth.
+    pub water: String,
 }
 
 impl Provenance {
@@ -45,11 +49,14 @@ impl Provenance {
             input_file: ship.file.display().to_string(),
             input_sha256,
             conventions: CONVENTIONS.to_string(),
+            water_depth: ship.water.depth.metres(),
+            water: water_in_words(&ship.water),
         }
     }
 
     /// A JSON output document: the provenance keys (`conventions`,
-    /// `engine_version`, `input_file`, `input_sha256`, `ship`) followed by
+    /// `engine_version`, `input_file`, `input_sha256`, `ship`,
+    /// `water_depth`: m, null in deep water) followed by
     /// the keys of `body` (an object).
     pub fn document(ship: &Ship, body: serde_json::Value) -> serde_json::Value {
         let p = Provenance::of(ship);
@@ -59,6 +66,7 @@ impl Provenance {
             "input_file": p.input_file,
             "input_sha256": p.input_sha256,
             "ship": ship.name,
+            "water_depth": p.water_depth,
         });
         if let (Some(d), serde_json::Value::Object(b)) = (doc.as_object_mut(), body) {
             d.extend(b);
@@ -69,8 +77,20 @@ impl Provenance {
     /// The provenance as `# `-prefixed header lines for text outputs.
     pub fn header(&self) -> String {
         format!(
-            "# springing {} — input {} (sha256 {})\n# Conventions: {}\n",
-            self.engine_version, self.input_file, self.input_sha256, self.conventions
+            "# springing {} — input {} (sha256 {})\n# Conventions: {}\n# Water: {}\n",
+            self.engine_version, self.input_file, self.input_sha256, self.conventions, self.water
         )
     }
+}
+
+/// "density 1000 kg/m3, gravity 9.81 m/s2, deep water" or "…, depth 19 m".
+pub fn water_in_words(water: &crate::water::Water) -> String {
+    let depth = match water.depth.metres() {
+        None => "deep water".to_string(),
+        Some(h) => format!("water depth {h} m"),
+    };
+    format!(
+        "density {} kg/m3, gravity {} m/s2, {depth}",
+        water.density, water.gravity
+    )
 }

@@ -223,10 +223,14 @@ pub fn assumptions(s: &mut String, a: &Assessment) {
         s,
         "| springing band | \\|ω_e\\| ≥ {SPRINGING_BAND_START} × the 2-node wet frequency; \"wave-frequency only\" drops it |"
     );
-    let _ = writeln!(
-        s,
-        "| water depth | deep water (finite depth is not supported yet) |"
-    );
+    let depth = match a.ship.water.depth.metres() {
+        None => "deep water, every condition and area (`--water-depth` assesses the whole file at one finite depth; depths per condition and area are not supported yet)".to_string(),
+        Some(h) => format!(
+            "{h} m, every condition and area (`--water-depth`; h/T = {:.2})",
+            h / a.ship.hull.as_ref().map_or(f64::NAN, |hull| hull.draft)
+        ),
+    };
+    let _ = writeln!(s, "| water depth | {depth} |");
     let _ = writeln!(
         s,
         "| theory | linear strip theory with forward speed for every mode pair, frequency domain, even keel at the file's draft; no slamming, whipping or nonlinear springing |"

@@ -192,6 +192,7 @@ pub fn results_json(a: &Assessment) -> Value {
             "section_frequency_limit": a.section_frequency_limit.0,
             "dry_modes": dry,
             "wet_modes": wet,
+            "wet_modes_by_depth": wet_modes_by_depth(a),
             "resource_estimate": a.estimate,
             "warnings": a.warnings,
             "conditions": conditions,
@@ -256,6 +257,50 @@ pub fn rao_csv(a: &Assessment, i: usize) -> String {
         );
     }
     s
+}
+
+/// The 2-node wet frequency against h/T (deep water as a dashed line).
+fn wet_frequency_by_depth_plot(a: &Assessment) -> Result<String, PlotError> {
+    let study = a.wet_by_depth.as_deref().unwrap_or(&[]);
+    let mut series = Vec::new();
+    for (k, name) in ["2-node"].iter().enumerate() {
+        let hz = |d: &crate::assessment::depth_study::DepthWetModes| {
+            d.wet
+                .iter()
+                .filter(|w| w.kind.is_flexible())
+                .nth(k)
+                .map(|w| w.frequency_hz)
+        };
+        let finite: Vec<(f64, f64)> = study
+            .iter()
+            .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
+            .collect();
+        let deep = study.iter().find(|d| d.water_depth.is_none()).and_then(hz);
+        if let (Some(deep), Some(first), Some(last)) = (deep, finite.first(), finite.last()) {
+            series.push(Series {
+                label: format!("{name} deep water {deep:.3} Hz"),
+                points: vec![(first.0, deep), (last.0, deep)],
+                style: Style::Dashed,
+            });
+        }
+        series.push(Series::new(format!("{name} wet"), finite.clone()));
+        series.push(Series {
+            label: "depths computed".into(),
+            points: finite,
+            style: Style::Markers,
+        });
+    }
+    svg(
+        &[Panel {
+            title: "2-node wet natural frequency against the water depth (zero speed)".into(),
+            x_label: "water depth over draft h/T".into(),
+            y_label: "wet natural frequency (Hz)".into(),
+            series,
+            ..Default::default()
+        }],
+        1,
+        1,
+    )
 }
 
 fn modes_plot(a: &Assessment) -> Result<String, PlotError> {
@@ -633,8 +678,8 @@ fn grid_rule(a: &Assessment) -> String {
 /// The stage timings as one line (stderr).
 pub fn timings_line(t: &crate::assessment::Timings) -> String {
     format!(
-        "timings: dry modes {:.3} s, sections {:.3} s, strip model and wet modes {:.3} s, responses {:.3} s, statistics {:.3} s",
-        t.dry_modes, t.sections, t.strip_and_wet_modes, t.responses, t.statistics
+        "timings: dry modes {:.3} s, sections {:.3} s, strip model and wet modes {:.3} s, wet modes by depth {:.3} s, responses {:.3} s, statistics {:.3} s",
+        t.dry_modes, t.sections, t.strip_and_wet_modes, t.depth_study, t.responses, t.statistics
     )
 }
 
@@ -756,6 +801,92 @@ fn natural_frequencies(s: &mut String, a: &Assessment) {
         s,
         "\n![mode shapes](modes.svg)\n\n![sections](sections.svg)\n"
     );
+    wet_frequencies_by_depth(s, a);
+}
+
+/// The table of the 2-node wet frequency against the water depth.
+fn wet_frequencies_by_depth(s: &mut String, a: &Assessment) {
+    let Some(study) = &a.wet_by_depth else {
+        return;
+    };
+    use crate::assessment::depth_study::{DEPTH_RATIOS, STUDY_FREQUENCIES};
+    let _ = writeln!(
+        s,
+        "### The 2-node wet frequency against the water depth\n\nZero speed, the whole hull at each depth (docs/theory.md §4.13); sections on {STUDY_FREQUENCIES} frequencies around the 2-node resonance per depth (the table above uses the run's full grid{}).\n",
+        match a.ship.water.depth.metres() {
+            None => " in deep water".to_string(),
+            Some(h) => format!(" at h = {h} m"),
+        }
+    );
+    let _ = writeln!(
+        s,
+        "| h/T | h (m) | 2-node wet (Hz) | change from deep water |\n|---|---|---|---|"
+    );
+    let deep = study
+        .iter()
+        .find(|d| d.water_depth.is_none())
+        .and_then(|d| d.wet.iter().find(|w| w.kind.is_flexible()))
+        .map(|w| w.frequency_hz);
+    for d in study {
+        let hz = |kind: usize| {
+            d.wet
+                .iter()
+                .filter(|w| w.kind.is_flexible())
+                .nth(kind)
+                .map_or("—".to_string(), |w| format!("{:.4}", w.frequency_hz))
+        };
+        let change = match (deep, d.wet.iter().find(|w| w.kind.is_flexible())) {
+            (Some(deep), Some(w)) => format!("{:+.1} %", 100.0 * (w.frequency_hz / deep - 1.0)),
+            _ => "—".to_string(),
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {change} |",
+            d.depth_over_draft
+                .map_or("∞ (deep)".to_string(), |r| format!("{r}")),
+            d.water_depth.map_or("—".to_string(), |h| format!("{h:.2}")),
+            hz(0),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nh/T from {} to {}: keel clearances from {:.0} % of the draft.\n\n![wet frequencies against depth](wet_frequency_by_depth.svg)\n",
+        DEPTH_RATIOS[0],
+        DEPTH_RATIOS[DEPTH_RATIOS.len() - 1],
+        100.0 * (DEPTH_RATIOS[0] - 1.0)
+    );
+}
+
+/// `wet_modes_by_depth` of results.json: the run's own depth (the wet modes
+/// as in `wet_modes`), then every depth of the study (rigid and 2-node).
+fn wet_modes_by_depth(a: &Assessment) -> Value {
+    let modes = &a.modes;
+    let entry = |w: &[crate::response::wet::WetMode]| -> Vec<Value> {
+        w.iter()
+            .map(|w| {
+                json!({"name": modes.modes[w.index].name(), "omega": w.omega,
+                       "frequency_hz": w.frequency_hz, "dry_share": w.dry_share,
+                       "converged": w.converged, "coordinates": w.coordinates})
+            })
+            .collect()
+    };
+    let draft = a.ship.hull.as_ref().map(|h| h.draft);
+    let own = a.ship.water.depth.metres();
+    let mut list = vec![json!({
+        "water_depth": own,
+        "depth_over_draft": own.zip(draft).map(|(h, t)| h / t),
+        "sections": "the run's section grid",
+        "modes": entry(&a.wet),
+    })];
+    for d in a.wet_by_depth.iter().flatten() {
+        list.push(json!({
+            "water_depth": d.water_depth,
+            "depth_over_draft": d.depth_over_draft,
+            "sections": "the depth study's grid around the 2-node resonance",
+            "modes": entry(&d.wet),
+        }));
+    }
+    Value::Array(list)
 }
 
 /// The largest 2-node response per condition, resonant and overall.
@@ -940,6 +1071,12 @@ pub fn outputs(a: &Assessment) -> Result<Vec<OutputFile>, PlotError> {
         }),
         Box::new(|| Ok(file("modes.svg".into(), modes_plot(a)?))),
         Box::new(|| Ok(file("sections.svg".into(), sections_plot(a)?))),
+        Box::new(|| {
+            Ok(file(
+                "wet_frequency_by_depth.svg".into(),
+                wet_frequency_by_depth_plot(a)?,
+            ))
+        }),
     ];
     for i in 0..a.conditions.len() {
         jobs.push(Box::new(move || {

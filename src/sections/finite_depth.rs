@@ -1,5 +1,5 @@
 //! The two-dimensional pulsating source in water of finite depth h
-//! (docs/theory.md §4.7; John 1950; Wehausen & Laitone 1960 §13), for time
+//! (docs/theory.md §4.13; John 1950; Wehausen & Laitone 1960 §13), for time
 //! dependence e^{+iωt}, as the deep-water source of the same K = ω²/g plus
 //! the bottom's image and a smooth remainder:
 //!
@@ -418,8 +418,11 @@ impl DepthCorrection {
         let h = self.depth;
         let m = self.nodes.len();
         let mut moments = Mat::<f64>::zeros(rank, sources.len());
-        let depth_exponentials: Vec<[f64; 2]> =
-            self.nodes.iter().map(|n| [(n.k * h).exp(), (-n.k * h).exp()]).collect();
+        let depth_exponentials: Vec<[f64; 2]> = self
+            .nodes
+            .iter()
+            .map(|n| [(n.k * h).exp(), (-n.k * h).exp()])
+            .collect();
         // (vertex, e^{k z}, cos k y + i sin k y) of the previous panel's end.
         let mut previous: Vec<([f64; 2], f64, Complex64)> = Vec::new();
         let mut current: Vec<([f64; 2], f64, Complex64)> = Vec::with_capacity(m);

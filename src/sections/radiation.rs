@@ -1,6 +1,6 @@
 //! Heave radiation of a symmetric section by the close-fit pulsating-source
 //! method (Frank 1967; docs/theory.md §4.2), in deep water or in finite
-//! depth (the source of `finite_depth`, docs/theory.md §4.7), with
+//! depth (the source of `finite_depth`, docs/theory.md §4.13), with
 //! irregular-frequency removal by an interior free-surface lid and
 //! port–starboard symmetry (sources σ_j on the starboard panels and,
 //! equal, on their mirror images).

@@ -8,6 +8,7 @@
 //! Depends on nothing else in the engine; every later stage takes a
 //! validated [`Ship`].
 
+pub mod depth;
 mod distribution;
 mod file;
 mod frequencies;

@@ -282,7 +282,7 @@ fn area_classes(a: &AreaTable, p: &mut AreaProblems) {
         p.push(
             "water_depth",
             d.to_string(),
-            "no water depth: finite depth is not supported yet (the engine is deep-water only, docs/theory.md §1.6); remove the field".into(),
+            "no water depth: depths per area are not supported yet; remove the field and assess the whole file at one depth with `springing run FILE --water-depth H` (docs/theory.md §4.13)".into(),
         );
     }
     if !(a.fraction_of_time.is_finite() && (0.0..=1.0).contains(&a.fraction_of_time)) {

@@ -108,6 +108,22 @@ fn command_line_mistakes_are_command_line_errors() {
             vec!["coefficients", &barge, "--speed-knots", "nan"],
             "error: command line: --speed-knots = NaN: a finite number",
         ),
+        (
+            vec!["sections", &barge, "--water-depth", "2"],
+            "error: command line: --water-depth = 2: a depth greater than the draft 2.5 m: no water under the keel at 2 m",
+        ),
+        (
+            vec!["coefficients", &barge, "--water-depth", "2.55"],
+            "error: command line: --water-depth = 2.55: a keel clearance of at least 5 % of the draft 2.5 m (it is 2.0 %",
+        ),
+        (
+            vec!["run", &barge, "--water-depth", "-3", "--out", "/nonexistent/never-written"],
+            "error: command line: --water-depth = -3: a water depth in metres (positive; omit it for deep water)",
+        ),
+        (
+            vec!["sections", &barge, "--water-depth", "5", "--method", "multipole"],
+            "error: command line: --method = multipole: the close-fit method in finite depth",
+        ),
     ] {
         let out = springing(&args);
         let err = String::from_utf8_lossy(&out.stderr);

@@ -847,3 +847,39 @@ fn thirty_corrupted_files_fail_cleanly_without_output() {
         assert!(!out.exists(), "case {i}: output written");
     }
 }
+
+/// `--water-depth`: the JSON outputs state the depth (null in deep water),
+/// the text headers say it in words, a clearance below 20 % of the draft
+/// warns, and finite depth changes the coefficients.
+#[test]
+fn water_depth_is_stated_in_every_output() {
+    let barge = ship_path("box-barge.toml");
+    let sections = |extra: &[&str]| {
+        let mut args = vec!["sections", barge.as_str(), "--json", "--count", "3"];
+        args.extend_from_slice(extra);
+        let out = springing(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (
+            serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("json"),
+            String::from_utf8_lossy(&out.stderr).to_string(),
+        )
+    };
+    let (deep, _) = sections(&[]);
+    let (shallow, warnings) = sections(&["--water-depth", "2.9"]);
+    assert_eq!(deep["water_depth"], serde_json::Value::Null);
+    assert_eq!(shallow["water_depth"], 2.9);
+    assert!(warnings.contains("keel clearance above 20 %"), "{warnings}");
+    assert_ne!(deep["stations"], shallow["stations"]);
+    let coefficients = coefficients_json(&[&barge, "--water-depth", "5"]);
+    assert_eq!(coefficients["water_depth"], 5.0);
+    let table = springing(&["sections", &barge, "--water-depth", "5", "--count", "2"]);
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(
+        text.contains("# Water: density 1000 kg/m3, gravity 9.81 m/s2, water depth 5 m"),
+        "{text}"
+    );
+}

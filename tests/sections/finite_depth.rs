@@ -1,4 +1,4 @@
-//! The close-fit solver in finite depth (docs/theory.md §4.7) against the
+//! The close-fit solver in finite depth (docs/theory.md §4.13) against the
 //! matched eigenfunction expansions (`src/sections/eigenfunction.rs`),
 //! exact for rectangles at any depth and frequency, and against the
 //! limits the issue names: deep water, the squeeze-flow added mass and

@@ -1,5 +1,5 @@
 //! The finite-depth pulsating source (`src/sections/finite_depth.rs`,
-//! docs/theory.md §4.7) against John's (1950) eigenfunction series, an
+//! docs/theory.md §4.13) against John's (1950) eigenfunction series, an
 //! independent representation of the same function:
 //!
 //! ```text

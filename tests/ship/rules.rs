@@ -254,7 +254,7 @@ const CASES: &[Case] = &[
     case(B, "name = \"quarter\"", "name = \"\"", "fatigue.location[0].name", "a non-empty name"),
     // [[area]], [[operating]] and the route's fatigue fields
     case(R, "name = \"lake\"", "name = \" \"", "area[0].name", "a non-empty name"),
-    case(R, "spreading_exponent = 1\n", "spreading_exponent = 1\nwater_depth = 20.0\n", "area[0].water_depth", "no water depth: finite depth is not supported yet"),
+    case(R, "spreading_exponent = 1\n", "spreading_exponent = 1\nwater_depth = 20.0\n", "area[0].water_depth", "no water depth: depths per area are not supported yet"),
     case(R, "fraction_of_time = 1.0", "fraction_of_time = 1.5", "area[0].fraction_of_time", "a fraction of the time at sea from 0 to 1"),
     case(R, "fraction_of_time = 1.0", "fraction_of_time = 0.5", "area[].fraction_of_time", "fractions of the time at sea summing to 1"),
     case(R, "hs = [1.0, 2.0]", "hs = [2.0, 1.0]", "area[0].hs", "H_s class centres in m, increasing"),

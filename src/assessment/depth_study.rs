@@ -1,0 +1,97 @@
+//! The wet modes against the water depth (docs/theory.md §4.13): the
+//! zero-speed 2-node wet natural frequency of the file's ship at keel
+//! clearances from h/T = [`DEPTH_RATIOS`]`[0]` to deep water, for the
+//! report's table and plot and `wet_modes_by_depth` in results.json.
+//!
+//! Each depth needs its own section solutions. Only the added mass near
+//! the flexible resonances matters to the wet modes, so the sections are
+//! solved on [`STUDY_FREQUENCIES`] encounter frequencies spaced
+//! geometrically from [`LOWEST_RATIO`] × the run's 2-node wet frequency
+//! (shallow water lowers it) to [`HIGHEST_RATIO`] × the 3-node dry
+//! frequency (an upper bound of the wet one), not on the run's whole grid:
+//! the 2- and 3-node wet frequencies agree with the full grid's to 1e-3
+//! (tests/assessment/depth.rs); higher modes fall outside that range and
+//! are not reported.
+
+use super::Error;
+use crate::beam::DryModes;
+use crate::response::model::ResponseModel;
+use crate::response::wet::WetMode;
+use crate::sections::hull::HullSections;
+use crate::sections::solver::SectionSolver;
+use crate::ship::Ship;
+use rayon::prelude::*;
+
+/// Keel clearances h/T of the study (deep water is added).
+pub const DEPTH_RATIOS: [f64; 5] = [1.2, 1.5, 2.0, 3.0, 4.0];
+/// Section frequencies per depth.
+pub const STUDY_FREQUENCIES: usize = 6;
+/// Lowest section frequency over the run's 2-node wet frequency.
+pub const LOWEST_RATIO: f64 = 0.55;
+/// Highest section frequency over the 2-node dry frequency.
+pub const HIGHEST_RATIO: f64 = 1.1;
+/// Flexible modes reported (the 2-node).
+pub const REPORTED_FLEXIBLE_MODES: usize = 1;
+
+/// The wet modes at one depth.
+#[derive(Debug, Clone)]
+pub struct DepthWetModes {
+    /// h, m (None: deep water).
+    pub water_depth: Option<f64>,
+    /// h/T (None: deep water).
+    pub depth_over_draft: Option<f64>,
+    /// Rigid and 2-node wet modes.
+    pub wet: Vec<WetMode>,
+}
+
+/// The study for `ship` (with a hull and a 2-node mode among `modes`), from its 2-node wet frequency
+/// `two_node_wet` (rad/s) in the run: None without flexible modes.
+pub fn wet_modes_by_depth(
+    ship: &Ship,
+    modes: &DryModes,
+    two_node_wet: f64,
+    solver: &SectionSolver,
+) -> Result<Option<Vec<DepthWetModes>>, Error> {
+    let n = modes.modes.len();
+    if n < 3 {
+        return Ok(None);
+    }
+    let hull = ship.hull_or_error()?;
+    // The dry 2-node frequency bounds the wet one at every depth from above;
+    // no section is solved beyond the run's cap (ω²B/2g = 40), and a hull
+    // whose 2-node resonance lies beyond it gets no study.
+    let beam = hull.stations.iter().map(|s| s.beam()).fold(0.0, f64::max);
+    let cap = (2.0 * ship.water.gravity * super::MAX_SECTION_FREQUENCY_PARAMETER / beam).sqrt();
+    let (lo, hi) = (
+        LOWEST_RATIO * two_node_wet,
+        (HIGHEST_RATIO * modes.modes[2].omega.max(two_node_wet)).min(cap),
+    );
+    if !(hi > lo) {
+        return Ok(None);
+    }
+    let omega: Vec<f64> = (0..STUDY_FREQUENCIES)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (STUDY_FREQUENCIES - 1) as f64))
+        .collect();
+    let draft = hull.draft;
+    let depths: Vec<Option<f64>> = DEPTH_RATIOS
+        .iter()
+        .map(|r| Some(r * draft))
+        .chain([None])
+        .collect();
+    let studies: Result<Vec<DepthWetModes>, Error> = depths
+        .par_iter()
+        .map(|&depth| {
+            let at = ship.clone().at_depth(depth, "water_depth")?;
+            let sections = HullSections::new(hull, &omega, &at.water, solver, &|_, _| {})?;
+            let model = ResponseModel::new(&at, hull, modes, &sections);
+            let mut wet = model.wet;
+            wet.truncate(2 + REPORTED_FLEXIBLE_MODES);
+            Ok(DepthWetModes {
+                water_depth: depth,
+                depth_over_draft: depth.map(|h| h / draft),
+                wet,
+            })
+        })
+        .collect();
+    studies.map(Some)
+}

@@ -1,0 +1,103 @@
+//! The water depth of an assessment (docs/theory.md §4.13): the checks that
+//! the linear finite-depth theory applies to the hull, and the ship at a
+//! given depth.
+//!
+//! A depth at or below the draft leaves no water under the keel: an error
+//! naming both. The 2-D theory treats the gap under the keel as potential
+//! flow between two walls; below a keel clearance of
+//! [`MINIMUM_CLEARANCE`] of the draft (squat, viscous and nonlinear effects
+//! and the accuracy of the bottom's image on the panels of the gap) the
+//! engine refuses; below [`WARNING_CLEARANCE`] it warns that the theory's
+//! validity is stretched.
+
+use super::Ship;
+use crate::error::{FieldError, InputError};
+use crate::water::Depth;
+
+/// Smallest keel clearance (h − T)/T accepted.
+pub const MINIMUM_CLEARANCE: f64 = 0.05;
+/// Keel clearance (h − T)/T below which a warning is given.
+pub const WARNING_CLEARANCE: f64 = 0.2;
+
+/// The check of a water depth `depth` (m) given as `field` for a hull of
+/// draft `draft` (m): Ok(None) when fine, Ok(Some(warning)) when the keel
+/// clearance is below [`WARNING_CLEARANCE`] of the draft, Err when the
+/// depth is not a positive finite number, not below the keel or the
+/// clearance is below [`MINIMUM_CLEARANCE`].
+pub fn check_water_depth(
+    field: &str,
+    depth: f64,
+    draft: f64,
+) -> Result<Option<FieldError>, FieldError> {
+    if !(depth.is_finite() && depth > 0.0) {
+        return Err(FieldError::new(
+            field,
+            depth,
+            "a water depth in metres (positive; omit it for deep water)",
+        ));
+    }
+    if depth <= draft {
+        return Err(FieldError::new(
+            field,
+            depth,
+            format!(
+                "a depth greater than the draft {draft} m: no water under the keel at {depth} m"
+            ),
+        ));
+    }
+    let clearance = (depth - draft) / draft;
+    if clearance < MINIMUM_CLEARANCE {
+        return Err(FieldError::new(
+            field,
+            depth,
+            format!(
+                "a keel clearance of at least {:.0} % of the draft {draft} m (it is {:.1} %: below that the linear finite-depth theory does not hold)",
+                100.0 * MINIMUM_CLEARANCE,
+                100.0 * clearance
+            ),
+        ));
+    }
+    Ok((clearance < WARNING_CLEARANCE).then(|| {
+        FieldError::new(
+            field,
+            depth,
+            format!(
+                "a keel clearance above {:.0} % of the draft for the linear theory to be reliable (it is {:.1} % of {draft} m: squat and viscous effects under the keel are not modelled)",
+                100.0 * WARNING_CLEARANCE,
+                100.0 * clearance
+            ),
+        )
+    }))
+}
+
+impl Ship {
+    /// This ship in water of depth `depth` (m, from `field`, e.g.
+    /// `--water-depth`), checked against the hull's draft
+    /// ([`check_water_depth`]; a clearance warning joins the ship's
+    /// warnings). Deep water if `depth` is None.
+    pub fn at_depth(mut self, depth: Option<f64>, field: &str) -> Result<Ship, InputError> {
+        let Some(h) = depth else {
+            self.water = self.water.with_depth(Depth::Infinite);
+            return Ok(self);
+        };
+        // The draft, or the deepest contour point if a station reaches below.
+        let hull = self.hull_or_error()?;
+        let deepest = hull
+            .stations
+            .iter()
+            .flat_map(|s| s.contour.iter().map(|p| -p[1]))
+            .fold(hull.draft, f64::max);
+        let draft = deepest;
+        match check_water_depth(field, h, draft) {
+            Ok(warning) => {
+                self.warnings.extend(warning);
+                self.water = self.water.with_depth(Depth::Finite(h));
+                Ok(self)
+            }
+            Err(e) => Err(InputError::Invalid {
+                file: self.file.clone(),
+                errors: vec![e],
+            }),
+        }
+    }
+}
