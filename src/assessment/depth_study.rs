@@ -25,10 +25,11 @@ use rayon::prelude::*;
 /// Keel clearances h/T of the study (deep water is added).
 pub const DEPTH_RATIOS: [f64; 5] = [1.2, 1.5, 2.0, 3.0, 4.0];
 /// Section frequencies per depth.
-pub const STUDY_FREQUENCIES: usize = 6;
+pub const STUDY_FREQUENCIES: usize = 4;
 /// Lowest section frequency over the run's 2-node wet frequency.
 pub const LOWEST_RATIO: f64 = 0.55;
-/// Highest section frequency over the 2-node dry frequency.
+/// Highest section frequency over the deep-water 2-node wet frequency
+/// (or the dry one when the run is in finite depth).
 pub const HIGHEST_RATIO: f64 = 1.1;
 /// Flexible modes reported (the 2-node).
 pub const REPORTED_FLEXIBLE_MODES: usize = 1;
@@ -62,11 +63,18 @@ pub fn wet_modes_by_depth(
     // whose 2-node resonance lies beyond it gets no study.
     let beam = hull.stations.iter().map(|s| s.beam()).fold(0.0, f64::max);
     let cap = (2.0 * ship.water.gravity * super::MAX_SECTION_FREQUENCY_PARAMETER / beam).sqrt();
+    // In deep water the run's own wet frequency is the highest of all
+    // depths; from a finite-depth run the dry one bounds it.
+    let highest = if ship.water.is_deep() {
+        two_node_wet
+    } else {
+        modes.modes[2].omega.max(two_node_wet)
+    };
     let (lo, hi) = (
         LOWEST_RATIO * two_node_wet,
-        (HIGHEST_RATIO * modes.modes[2].omega.max(two_node_wet)).min(cap),
+        (HIGHEST_RATIO * highest).min(cap),
     );
-    if !(hi > lo) {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
         return Ok(None);
     }
     let omega: Vec<f64> = (0..STUDY_FREQUENCIES)

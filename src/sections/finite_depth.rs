@@ -48,7 +48,7 @@
 //! Every term is a product of a function of P and one of Q, so the
 //! influence of a panel is a sum over the nodes of closed-form panel
 //! moments ∫ cosh k(z_Q+h) cos k y_Q ds and ∫ e^{k z_Q} cos k y_Q ds
-//! ([`DepthCorrection::influence_matrix`]).
+//! ([`DepthCorrection::influences`]).
 //!
 //! At ω = ∞ (φ = 0 on z = 0, K → ∞) F → e^{−kh}/(k cosh kh), the
 //! bracket 2/(k − K) − 1/k → −1/k, G_∞ = ln r − ln r₂ and there are no
@@ -57,7 +57,7 @@
 use super::e1::exp_e1;
 use super::panel::Panel;
 use crate::quadrature::gauss_legendre;
-use crate::simd::exp_mean;
+use crate::simd::{exp4_parts, exp_mean};
 use crate::water::dispersion;
 use faer::Mat;
 use num_complex::Complex64;
@@ -114,6 +114,8 @@ struct Node {
     surface: f64,
     /// −w e^{−k}/k: the constant term.
     constant: f64,
+    /// e^{−kh}.
+    below_depth: f64,
 }
 
 /// The finite-depth part ln r_b + D of the source at one frequency and
@@ -321,10 +323,11 @@ impl DepthCorrection {
     /// `derivative`) and, for the points that ask for it, its value (one
     /// row per such point, in order, in `value`).
     ///
-    /// Per point and node one exponential e^{k(z+h)} (cosh, sinh and
-    /// e^{kz} follow) and one sine–cosine; per panel vertex and node one
-    /// exponential e^{kz_Q} and one sine–cosine (shared by the panels
-    /// meeting there); the sum over the nodes is one matrix product.
+    /// Per point and node the two complex exponentials e^{±k(z+h) + iky}
+    /// (cosh, sinh, e^{kz} and the trigonometric factors follow), four
+    /// nodes at a time ([`crate::simd::exp4_parts`]); per panel vertex and
+    /// node e^{±kz_Q + iky_Q} likewise (shared by the panels meeting
+    /// there); the sum over the nodes is one matrix product.
     ///
     /// The bottom images' logarithms depend on the mesh and the depth
     /// only: `bottom` may give them already computed ([`bottom_images`]).
@@ -346,18 +349,30 @@ impl DepthCorrection {
         let mut value_row = n_points;
         for (r, point) in points.iter().enumerate() {
             let ([y, z], [ny, nz]) = (point.point, point.direction);
-            for (i, n) in self.nodes.iter().enumerate() {
-                let k = n.k;
-                let (s, c) = (k * y).sin_cos();
-                let up = (k * (z + h)).exp();
-                let down = 1.0 / up;
-                let (ch, sh) = (0.5 * (up + down), 0.5 * (up - down));
-                let e = (k * z).exp();
-                field[(r, 2 * i)] = 2.0 * n.bottom * k * (-ny * s * ch + nz * c * sh);
-                field[(r, 2 * i + 1)] = 2.0 * n.surface * k * e * (-ny * s + nz * c);
-                if point.value {
-                    field[(value_row, 2 * i)] = 2.0 * n.bottom * c * ch;
-                    field[(value_row, 2 * i + 1)] = 2.0 * n.surface * c * e;
+            // e^{±k(z+h) + iky} four nodes at a time: cos ky cosh k(z+h) etc.
+            // follow, and e^{kz + iky} = e^{k(z+h) + iky} e^{−kh}.
+            for (chunk, nodes) in self.nodes.chunks(4).enumerate() {
+                let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
+                for (l, n) in nodes.iter().enumerate() {
+                    a[l] = n.k * (z + h);
+                    b[l] = n.k * y;
+                }
+                let (up_c, up_s) = exp4_parts(a, b);
+                let (down_c, down_s) = exp4_parts(a.map(|v| -v), b);
+                for (l, n) in nodes.iter().enumerate() {
+                    let (i, k) = (4 * chunk + l, n.k);
+                    let (c_ch, s_ch, c_sh) = (
+                        0.5 * (up_c[l] + down_c[l]),
+                        0.5 * (up_s[l] + down_s[l]),
+                        0.5 * (up_c[l] - down_c[l]),
+                    );
+                    let (e_c, e_s) = (up_c[l] * n.below_depth, up_s[l] * n.below_depth);
+                    field[(r, 2 * i)] = 2.0 * n.bottom * k * (-ny * s_ch + nz * c_sh);
+                    field[(r, 2 * i + 1)] = 2.0 * n.surface * k * (-ny * e_s + nz * e_c);
+                    if point.value {
+                        field[(value_row, 2 * i)] = 2.0 * n.bottom * c_ch;
+                        field[(value_row, 2 * i + 1)] = 2.0 * n.surface * e_c;
+                    }
                 }
             }
             if let (Some([c_k, c_0]), Some(k), Some(k0)) = (self.poles, self.k_deep, self.k0) {
@@ -423,37 +438,47 @@ impl DepthCorrection {
             .iter()
             .map(|n| [(n.k * h).exp(), (-n.k * h).exp()])
             .collect();
-        // (vertex, e^{k z}, cos k y + i sin k y) of the previous panel's end.
-        let mut previous: Vec<([f64; 2], f64, Complex64)> = Vec::new();
-        let mut current: Vec<([f64; 2], f64, Complex64)> = Vec::with_capacity(m);
-        let at = |v: [f64; 2], k: f64| {
-            let (s, c) = (k * v[0]).sin_cos();
-            (v, (k * v[1]).exp(), Complex64::new(c, s))
+        // e^{kz + iky} and e^{−kz + iky} at every vertex and node, four nodes
+        // at a time; consecutive panels share their common vertex.
+        let at = |v: [f64; 2]| -> VertexExponentials {
+            let mut out = Vec::with_capacity(m);
+            for nodes in self.nodes.chunks(4) {
+                let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
+                for (l, n) in nodes.iter().enumerate() {
+                    a[l] = n.k * v[1];
+                    b[l] = n.k * v[0];
+                }
+                let (up_c, up_s) = exp4_parts(a, b);
+                let (down_c, down_s) = exp4_parts(a.map(|x| -x), b);
+                for l in 0..nodes.len() {
+                    out.push((
+                        Complex64::new(up_c[l], up_s[l]),
+                        Complex64::new(down_c[l], down_s[l]),
+                    ));
+                }
+            }
+            out
         };
+        let mut previous: Option<([f64; 2], VertexExponentials)> = None;
         for (j, panel) in sources.iter().enumerate() {
-            let shared = previous.first().is_some_and(|(v, _, _)| *v == panel.a);
-            current.clear();
+            let start = match previous.take() {
+                Some((v, values)) if v == panel.a => values,
+                _ => at(panel.a),
+            };
+            let end = at(panel.b);
             let length = panel.length();
             for (i, n) in self.nodes.iter().enumerate() {
                 let k = n.k;
-                let (_, ea, ca) = if shared { previous[i] } else { at(panel.a, k) };
-                let b = at(panel.b, k);
-                current.push(b);
-                let (_, eb, cb) = b;
                 let d_up =
                     Complex64::new(k * (panel.b[1] - panel.a[1]), k * (panel.b[0] - panel.a[0]));
                 let d_down = Complex64::new(-d_up.re, d_up.im);
-                let up = length * exp_mean(d_up, ea * ca, eb * cb);
-                let below = length * exp_mean(d_down, ca / ea, cb / eb);
+                let up = length * exp_mean(d_up, start[i].0, end[i].0);
+                let below = length * exp_mean(d_down, start[i].1, end[i].1);
                 let [grow, decay] = depth_exponentials[i];
                 moments[(2 * i, j)] = 0.5 * (grow * up + decay * below).re;
                 moments[(2 * i + 1, j)] = up.re;
             }
-            std::mem::swap(&mut previous, &mut current);
-            // `previous` holds panel.b for the next panel's start.
-            for entry in previous.iter_mut() {
-                entry.0 = panel.b;
-            }
+            previous = Some((panel.b, end));
             if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
                 moments[(2 * m, j)] = exponential_moment(panel, k, k).re;
             }
@@ -509,6 +534,9 @@ pub fn bottom_images(depth: f64, points: &[CollocationPoint], sources: &[&Panel]
     Influences { derivative, value }
 }
 
+/// e^{kz + iky} and e^{−kz + iky} of one vertex at every node.
+type VertexExponentials = Vec<(Complex64, Complex64)>;
+
 /// A point where [`DepthCorrection::influences`] is wanted: the derivative
 /// along `direction` and, if `value`, the value.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -554,6 +582,7 @@ fn node(k_deep: Option<f64>, h: f64, k: f64, w: f64) -> Node {
         bottom: w * 2.0 * decay * ratio / k,
         surface: w * surface_factor(k_deep, k),
         constant: -w * (-k).exp() / k,
+        below_depth: (-k * h).exp(),
     }
 }
 

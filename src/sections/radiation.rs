@@ -55,7 +55,7 @@
 //!
 //! **Finite depth.** The source is the deep one of the same K = ω²/g plus
 //! the bottom's image and a smooth remainder, ln r_b + D, whose panel
-//! integrals are added to the real rows ([`add_depth_correction`]); the
+//! integrals are added to the real rows (`add_depth_correction`); the
 //! imaginary part is again rank one, 2N₀ f(z) cos(k₀y) v̂_j with the depth
 //! factor f and the propagating factor N₀ (2π in deep water), so the same
 //! solve applies. The lid needs no change: every source satisfies the

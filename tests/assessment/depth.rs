@@ -67,7 +67,7 @@ fn box_barge_ratios_follow_a_3d_panel_code() {
 /// (the figures are in the README: 0.3298, 0.3205, 0.2920, 0.2616 Hz).
 /// Its zero-speed wet modes on the sections of the file's plan, as
 /// `springing run` computes them; and the report's depth study, on its
-/// six section frequencies around the resonance, agrees with them to
+/// four section frequencies around the resonance, agrees with them to
 /// 1e-3 (measured ≤ 4e-4).
 #[test]
 fn wet_two_node_frequency_falls_as_the_water_gets_shallower() {
