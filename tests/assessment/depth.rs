@@ -113,3 +113,66 @@ fn wet_two_node_frequency_falls_as_the_water_gets_shallower() {
         );
     }
 }
+
+/// Beck & Tuck (1972): to first order, heave and pitch in long head waves
+/// do not depend on the water depth at a fixed wavelength (the motions
+/// follow the wave slope, which is set by k alone). The shipped
+/// 1000-footer at zero speed in head seas, deep and at h/T = 2, at the same
+/// wave numbers: heave and pitch/k agree within 1 % for λ/L ≥ 4 (measured
+/// ≤ 3.3e-3 at 4, 6 and 10), while at λ/L = 1 the depth shows (heave 8 %,
+/// pitch 1.4 % apart: the test has teeth).
+#[test]
+fn long_wave_heave_and_pitch_do_not_depend_on_depth_at_a_fixed_wavelength() {
+    let deep = shipped("great-lakes-1000ft");
+    let draft = deep.hull.as_ref().expect("hull").draft;
+    let shallow = deep
+        .clone()
+        .at_depth(Some(2.0 * draft), "water_depth")
+        .expect("valid");
+    let length = deep.length_pp;
+    let ratios = [1.0, 4.0, 6.0, 10.0];
+    let ks: Vec<f64> = ratios
+        .iter()
+        .map(|r| 2.0 * std::f64::consts::PI / (r * length))
+        .collect();
+    let motions = |ship: &Ship| -> Vec<(f64, f64)> {
+        let plan = Plan::of(ship);
+        let modes = dry_modes(ship).expect("modes");
+        let (solved, _) =
+            sections(ship, &modes, &plan, &SectionSolver::default(), &|_, _| {}).expect("sections");
+        let model = response_model(ship, &modes, &solved).expect("model");
+        let omega: Vec<f64> = ks.iter().map(|&k| ship.water.wave_frequency(k)).collect();
+        let r = model.condition(Condition::from_knots_and_degrees(0.0, 180.0), &omega, false);
+        let (heave, pitch) = (r.coordinate(modes.heave()), r.pitch_angle(&modes));
+        let solved = r.omega_wave();
+        ks.iter()
+            .zip(&omega)
+            .map(|(k, w)| {
+                let i = solved
+                    .iter()
+                    .position(|x| (x - w).abs() <= 1e-12 * w)
+                    .expect("solved at the requested frequency");
+                (heave[i].norm(), pitch[i].norm() / k)
+            })
+            .collect()
+    };
+    let (a, b) = (motions(&deep), motions(&shallow));
+    for (i, ratio) in ratios.iter().enumerate() {
+        let (dh, dp) = ((a[i].0 / b[i].0 - 1.0).abs(), (a[i].1 / b[i].1 - 1.0).abs());
+        eprintln!(
+            "λ/L {ratio}: heave {:.4} vs {:.4} ({dh:.1e}), pitch/k {:.4} vs {:.4} ({dp:.1e})",
+            a[i].0, b[i].0, a[i].1, b[i].1
+        );
+        if *ratio >= 4.0 {
+            assert!(
+                dh < 1e-2 && dp < 1e-2,
+                "λ/L {ratio}: heave {dh:.2e}, pitch {dp:.2e}"
+            );
+        } else {
+            assert!(
+                dh.max(dp) > 1e-2,
+                "λ/L {ratio}: the depth should show ({dh:.2e}, {dp:.2e})"
+            );
+        }
+    }
+}
