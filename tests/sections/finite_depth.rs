@@ -206,24 +206,7 @@ fn coefficients_are_smooth_in_frequency_at_finite_depth() {
                 .expect("solves")
         })
         .collect();
-    let mut worst = [0.0_f64; 2];
-    for i in 2..n - 2 {
-        let floor = 1e-4 * omegas[i] * c[i].added_mass;
-        for (k, get) in [
-            |x: &SectionCoefficients| x.added_mass,
-            |x: &SectionCoefficients| x.damping,
-        ]
-        .iter()
-        .enumerate()
-        {
-            let f = |j: usize| get(&c[j]);
-            if k == 1 && f(i) < floor {
-                continue;
-            }
-            let cubic = (-f(i - 2) + 4.0 * f(i - 1) + 4.0 * f(i + 1) - f(i + 2)) / 6.0;
-            worst[k] = worst[k].max((f(i) - cubic).abs() / f(i).abs());
-        }
-    }
+    let worst = cubic_departures(&omegas, &c).map(|(departure, _)| departure);
     eprintln!(
         "h/T = 2: largest departure from the neighbours' cubic a {:.2e} b {:.2e}",
         worst[0], worst[1]

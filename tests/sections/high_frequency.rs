@@ -203,28 +203,8 @@ fn coefficients_are_smooth_in_frequency() {
                     .expect("solves")
             })
             .collect();
-        let mut worst = [(0.0_f64, 0.0_f64); 2];
-        for i in 2..n - 2 {
-            let floor = 1e-4 * omegas[i] * c[i].added_mass;
-            for (k, get) in [
-                |x: &SectionCoefficients| x.added_mass,
-                |x: &SectionCoefficients| x.damping,
-            ]
-            .iter()
-            .enumerate()
-            {
-                let f = |j: usize| get(&c[j]);
-                if k == 1 && f(i) < floor {
-                    continue;
-                }
-                let cubic = (-f(i - 2) + 4.0 * f(i - 1) + 4.0 * f(i + 1) - f(i + 2)) / 6.0;
-                let departure = (f(i) - cubic).abs() / f(i).abs();
-                if departure > worst[k].0 {
-                    worst[k] = (departure, omegas[i] * omegas[i] * beam / (2.0 * G));
-                }
-            }
-        }
-        worst
+        cubic_departures(&omegas, &c)
+            .map(|(departure, i)| (departure, omegas[i] * omegas[i] * beam / (2.0 * G)))
     };
     let ramp = worst(&SectionSolver::default());
     let switch = worst(&SectionSolver {

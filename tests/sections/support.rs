@@ -45,3 +45,31 @@ pub fn rectangle(beam: f64, draft: f64) -> SectionShape {
 pub fn omega_for(nondimensional: f64, beam: f64) -> f64 {
     (nondimensional * 2.0 * G / beam).sqrt()
 }
+
+/// The largest departure of a and of b from the cubic through their four
+/// neighbours, (−f₋₂ + 4f₋₁ + 4f₊₁ − f₊₂)/6, relative to the value, and
+/// where (index into `c`): b only where it exceeds 1e-4 ωa (below, it is
+/// the discretisation's noise floor). `omegas` are the frequencies of `c`.
+pub fn cubic_departures(
+    omegas: &[f64],
+    c: &[springing::sections::SectionCoefficients],
+) -> [(f64, usize); 2] {
+    let mut worst = [(0.0_f64, 0_usize); 2];
+    for i in 2..c.len().saturating_sub(2) {
+        let floor = 1e-4 * omegas[i] * c[i].added_mass;
+        let parts: [fn(&springing::sections::SectionCoefficients) -> f64; 2] =
+            [|x| x.added_mass, |x| x.damping];
+        for (k, get) in parts.iter().enumerate() {
+            let f = |j: usize| get(&c[j]);
+            if k == 1 && f(i) < floor {
+                continue;
+            }
+            let cubic = (-f(i - 2) + 4.0 * f(i - 1) + 4.0 * f(i + 1) - f(i + 2)) / 6.0;
+            let departure = (f(i) - cubic).abs() / f(i).abs();
+            if departure > worst[k].0 {
+                worst[k] = (departure, i);
+            }
+        }
+    }
+    worst
+}

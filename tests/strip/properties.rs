@@ -1,6 +1,8 @@
 //! Property tests (proptest) on randomly generated valid hulls (issue 7):
 //! finite coefficients, B positive semi-definite at zero speed, reciprocity
-//! under speed reversal, and Froude–Krylov exact for boxes.
+//! under speed reversal (1e-8; half the cases in finite depth, h/T 1.2 … 4:
+//! the forward-speed terms do not depend on the depth, the sectional a and
+//! b do), and Froude–Krylov exact for boxes, deep and in finite depth.
 
 use proptest::prelude::*;
 use springing::beam::DryModes;
@@ -55,13 +57,19 @@ proptest! {
         draft in 2.0f64..8.0,
         half in proptest::collection::vec(1.0f64..8.0, 6..10),
         log_ei in 10.0f64..12.0,
+        depth_ratio in prop_oneof![Just(None), (1.2f64..4.0).prop_map(Some)],
     ) {
         let ship = hull_ship(length, draft, &half, 10f64.powf(log_ei));
         let hull = ship.hull.as_ref().unwrap();
         let modes = DryModes::new(&ship.structure, &ship.analysis).unwrap();
+        let depth = match depth_ratio {
+            None => springing::water::Depth::Infinite,
+            Some(r) => springing::water::Depth::Finite(r * hull.draft),
+        };
+        let water = springing::water::Water::deep(1000.0, 9.81).with_depth(depth);
         let grid: Vec<f64> = (0..6).map(|i| 0.2 + 0.4 * i as f64).collect();
-        let sections = HullSections::new(hull, &grid, &springing::water::Water::deep(1000.0, 9.81), &SectionSolver::default(), &|_, _| {}).unwrap();
-        let model = StripModel::new(&modes, hull, &sections, &[], None, length, springing::water::Water::deep(1000.0, 9.81));
+        let sections = HullSections::new(hull, &grid, &water, &SectionSolver::default(), &|_, _| {}).unwrap();
+        let model = StripModel::new(&modes, hull, &sections, &[], None, length, water);
         for w0 in [0.4, 1.0, 1.8] {
             for (u, beta) in [(0.0, 180.0), (5.0, 150.0), (5.0, 45.0)] {
                 let c = model.frequency(&Condition::from_knots_and_degrees(u, beta), w0);
@@ -84,52 +92,18 @@ proptest! {
         }
     }
 
-    /// In finite depth (h/T 1.2 … 4) the same: finite, B positive
-    /// semi-definite at zero speed, and A_kl(U) = A_lk(−U), B likewise, to
-    /// 1e-8 (the issue's; the forward-speed terms do not depend on the
-    /// depth, the sectional a and b do).
+    /// Uniform box of random L, B, T in random waves, in deep water or in
+    /// depth h (h/T 1.05 … 10): heave Froude–Krylov force
+    /// ρ g f(−T) (2 sin(kB sinβ/2)/(k sinβ)) L sinc(kL cosβ/2), f(−T) = e^{−kT}
+    /// deep and cosh k(h − T)/cosh kh with the finite-depth k (1e-8); it
+    /// tends to ρ g B L as the waves get long, whatever the depth (within
+    /// 1 % once k L < 0.1).
     #[test]
-    fn random_hulls_in_finite_depth_are_passive_and_reciprocal(
-        length in 60.0f64..200.0,
-        draft in 2.0f64..8.0,
-        half in proptest::collection::vec(1.0f64..8.0, 6..10),
-        depth_ratio in 1.2f64..4.0,
-    ) {
-        let ship = hull_ship(length, draft, &half, 1e11);
-        let hull = ship.hull.as_ref().unwrap();
-        let modes = DryModes::new(&ship.structure, &ship.analysis).unwrap();
-        let water = springing::water::Water::deep(1000.0, 9.81)
-            .with_depth(springing::water::Depth::Finite(depth_ratio * hull.draft));
-        let grid: Vec<f64> = (0..6).map(|i| 0.2 + 0.4 * i as f64).collect();
-        let sections = HullSections::new(hull, &grid, &water, &SectionSolver::default(), &|_, _| {}).unwrap();
-        let model = StripModel::new(&modes, hull, &sections, &[], None, length, water);
-        for w0 in [0.4, 1.0, 1.8] {
-            let c = model.frequency(&Condition::from_knots_and_degrees(5.0, 150.0), w0);
-            let ok = c.radiation.added_mass.iter().chain(c.radiation.damping.iter()).all(|v| v.is_finite())
-                && c.froude_krylov.iter().chain(&c.diffraction).all(|v| v.re.is_finite() && v.im.is_finite());
-            prop_assert!(ok, "non-finite at ω0 {w0}");
-            let b = model.radiation(w0, 0.0).damping;
-            let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            let min = (0.5 * (&b + b.transpose())).symmetric_eigen().eigenvalues.min();
-            prop_assert!(min >= -1e-9 * scale, "B not PSD: {min} (scale {scale})");
-            let (p, m) = (model.radiation(w0, 4.0), model.radiation(w0, -4.0));
-            let sa = p.added_mass.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
-            let sb = p.damping.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
-            prop_assert!((&p.added_mass - m.added_mass.transpose()).amax() <= 1e-8 * sa);
-            prop_assert!((&p.damping - m.damping.transpose()).amax() <= 1e-8 * sb);
-        }
-    }
-
-    /// A uniform box in finite depth h (h/T 1.05 … 10): heave Froude–Krylov
-    /// force ρ g [cosh k(h − T)/cosh kh] (2 sin(kB sinβ/2)/(k sinβ)) L
-    /// sinc(kL cosβ/2) with the finite-depth k (1e-8); it tends to ρ g B L
-    /// as the waves get long, whatever the depth (within 1 % once k L < 0.1).
-    #[test]
-    fn froude_krylov_is_exact_for_random_boxes_in_finite_depth(
+    fn froude_krylov_is_exact_for_random_boxes(
         length in 40.0f64..250.0,
         beam in 5.0f64..40.0,
         draft in 1.0f64..10.0,
-        depth_ratio in 1.05f64..10.0,
+        depth_ratio in prop_oneof![Just(None), (1.05f64..10.0).prop_map(Some)],
         w0 in 0.02f64..2.0,
         beta_deg in 0.0f64..180.0,
     ) {
@@ -138,44 +112,29 @@ proptest! {
         let modes = DryModes::new(&ship.structure, &ship.analysis).unwrap();
         let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         let q = HullQuadrature::new(&modes, 0.0, length, &xs);
-        let h = depth_ratio * hull.draft;
-        let water = springing::water::Water::deep(1000.0, 9.81).with_depth(springing::water::Depth::Finite(h));
+        let (water, h) = match depth_ratio {
+            None => (springing::water::Water::deep(1000.0, 9.81), None),
+            Some(r) => {
+                let h = r * hull.draft;
+                let water = springing::water::Water::deep(1000.0, 9.81)
+                    .with_depth(springing::water::Depth::Finite(h));
+                (water, Some(h))
+            }
+        };
         let (k, beta) = (water.wave_number(w0), beta_deg.to_radians());
         let e = froude_krylov_excitation(&q, hull, k, beta, 0.5 * length, &water)[0];
         let sinc = |u: f64| if u.abs() < 1e-12 { 1.0 } else { u.sin() / u };
         let across = beam * sinc(0.5 * k * beam * beta.sin());
-        let depth = (k * (h - hull.draft)).cosh() / (k * h).cosh();
-        let exact = 1000.0 * 9.81 * depth * across * length * sinc(0.5 * k * length * beta.cos());
-        let scale = 1000.0 * 9.81 * depth * beam * length;
+        let keel = match h {
+            None => (-k * hull.draft).exp(),
+            Some(h) => (k * (h - hull.draft)).cosh() / (k * h).cosh(),
+        };
+        let exact = 1000.0 * 9.81 * keel * across * length * sinc(0.5 * k * length * beta.cos());
+        let scale = 1000.0 * 9.81 * keel * beam * length;
         prop_assert!((e.re - exact).abs() <= 1e-8 * scale && e.im.abs() <= 1e-8 * scale,
             "{e} vs {exact}");
         if k * length < 0.1 {
             prop_assert!((e.re / (1000.0 * 9.81 * beam * length) - 1.0).abs() < 1e-2, "long waves: {e}");
         }
-    }
-
-    /// Uniform box of random L, B, T in random waves: heave Froude–Krylov
-    /// force ρ g e^{−kT} (2 sin(kB sinβ/2)/(k sinβ)) L sinc(kL cosβ/2).
-    #[test]
-    fn froude_krylov_is_exact_for_random_boxes(
-        length in 40.0f64..250.0,
-        beam in 5.0f64..40.0,
-        draft in 1.0f64..10.0,
-        w0 in 0.2f64..2.0,
-        beta_deg in 0.0f64..180.0,
-    ) {
-        let ship = hull_ship(length, draft, &[0.5 * beam; 5], 1e11);
-        let hull = ship.hull.as_ref().unwrap();
-        let modes = DryModes::new(&ship.structure, &ship.analysis).unwrap();
-        let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
-        let q = HullQuadrature::new(&modes, 0.0, length, &xs);
-        let (k, beta) = (w0 * w0 / 9.81, beta_deg.to_radians());
-        let e = froude_krylov_excitation(&q, hull, k, beta, 0.5 * length, &springing::water::Water::deep(1000.0, 9.81))[0];
-        let sinc = |u: f64| if u.abs() < 1e-12 { 1.0 } else { u.sin() / u };
-        let across = beam * sinc(0.5 * k * beam * beta.sin());
-        let exact = 1000.0 * 9.81 * (-k * draft).exp() * across * length * sinc(0.5 * k * length * beta.cos());
-        let scale = 1000.0 * 9.81 * (-k * draft).exp() * beam * length;
-        prop_assert!((e.re - exact).abs() <= 1e-8 * scale && e.im.abs() <= 1e-8 * scale,
-            "{e} vs {exact}");
     }
 }
