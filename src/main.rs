@@ -433,6 +433,9 @@ fn coefficients(args: CoefficientsArgs) -> Result<String, springing::Error> {
         )));
     }
     let condition = springing::ship::Condition::from_knots_and_degrees(speed, heading);
+    for w in &ship.warnings {
+        let _ = writeln!(std::io::stderr(), "warning: {w}");
+    }
     let c = springing::assessment::ConditionModel::new(&ship, condition, &progress)?;
     for w in &c.warnings {
         let _ = writeln!(std::io::stderr(), "warning: {w}");

@@ -4,14 +4,20 @@
 //! report's table and plot and `wet_modes_by_depth` in results.json.
 //!
 //! Each depth needs its own section solutions. Only the added mass near
-//! the flexible resonances matters to the wet modes, so the sections are
+//! the 2-node resonance matters to its wet frequency, so the sections are
 //! solved on [`STUDY_FREQUENCIES`] encounter frequencies spaced
 //! geometrically from [`LOWEST_RATIO`] × the run's 2-node wet frequency
-//! (shallow water lowers it) to [`HIGHEST_RATIO`] × the 3-node dry
-//! frequency (an upper bound of the wet one), not on the run's whole grid:
-//! the 2- and 3-node wet frequencies agree with the full grid's to 1e-3
-//! (tests/assessment/depth.rs); higher modes fall outside that range and
-//! are not reported.
+//! (shallow water lowers it: to 0.56–0.65 × at h/T = 1.2 on the shipped
+//! hulls) to [`HIGHEST_RATIO`] × the highest it can be — the run's own if
+//! the run is in deep water, else the dry one — capped at the run's
+//! section cap (ω²B/2g = 40), not on the run's whole grid: the 2-node wet
+//! frequency agrees with the full grid's to 1e-3 (tests/assessment/
+//! depth.rs). A wet frequency that falls outside that range is not
+//! reported (its added mass would be extrapolated), nor is a depth the
+//! hull's deepest point does not clear by the minimum of `ship::depth`.
+//! Higher modes are not reported (the 3-node resonance would need sections
+//! up to ω²B/2g ≈ 50, whose meshes cost most of a run). A hull whose
+//! 2-node resonance lies beyond the cap (a very stiff one) gets no study.
 
 use super::Error;
 use crate::beam::DryModes;
@@ -27,7 +33,7 @@ pub const DEPTH_RATIOS: [f64; 5] = [1.2, 1.5, 2.0, 3.0, 4.0];
 /// Section frequencies per depth.
 pub const STUDY_FREQUENCIES: usize = 4;
 /// Lowest section frequency over the run's 2-node wet frequency.
-pub const LOWEST_RATIO: f64 = 0.55;
+pub const LOWEST_RATIO: f64 = 0.45;
 /// Highest section frequency over the deep-water 2-node wet frequency
 /// (or the dry one when the run is in finite depth).
 pub const HIGHEST_RATIO: f64 = 1.1;
@@ -86,20 +92,30 @@ pub fn wet_modes_by_depth(
         .map(|r| Some(r * draft))
         .chain([None])
         .collect();
-    let studies: Result<Vec<DepthWetModes>, Error> = depths
+    let studies: Result<Vec<Option<DepthWetModes>>, Error> = depths
         .par_iter()
         .map(|&depth| {
-            let at = ship.clone().at_depth(depth, "water_depth")?;
+            // A depth the hull's deepest point does not clear by the
+            // minimum is left out of the study, not the run.
+            let Ok(at) = ship.clone().at_depth(depth, "water_depth") else {
+                return Ok(None);
+            };
             let sections = HullSections::new(hull, &omega, &at.water, solver, &|_, _| {})?;
             let model = ResponseModel::new(&at, hull, modes, &sections);
             let mut wet = model.wet;
             wet.truncate(2 + REPORTED_FLEXIBLE_MODES);
-            Ok(DepthWetModes {
+            // A 2-node wet frequency outside the study's section range
+            // would rest on extrapolated added mass: not reported.
+            let resolved = wet.get(2).is_some_and(|w| (lo..=hi).contains(&w.omega));
+            if !resolved {
+                wet.truncate(2);
+            }
+            Ok(Some(DepthWetModes {
                 water_depth: depth,
                 depth_over_draft: depth.map(|h| h / draft),
                 wet,
-            })
+            }))
         })
         .collect();
-    studies.map(Some)
+    studies.map(|s| Some(s.into_iter().flatten().collect()))
 }

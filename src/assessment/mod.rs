@@ -353,7 +353,6 @@ impl Assessment {
         let model = response_model(ship, &modes, &sections)?;
         timings.strip_and_wet_modes = t.elapsed().as_secs_f64();
         warnings.extend(checks::convergence_warnings(&modes, &model.wet));
-        warnings.extend(checks::kumai_warning(ship, &model.wet));
         let grids = plan.wave_grids(ship, &plan::resonances(ship, &modes, &model.wet));
         warnings.extend(grids.warnings.iter().cloned());
 
@@ -365,6 +364,18 @@ impl Assessment {
             None => None,
         };
         timings.depth_study = t.elapsed().as_secs_f64();
+        // Kumai's estimate is a deep-water one: a finite-depth run is
+        // compared through the study's deep-water wet modes.
+        let deep_wet: &[WetMode] = if ship.water.is_deep() {
+            &model.wet
+        } else {
+            wet_by_depth
+                .iter()
+                .flatten()
+                .find(|d| d.water_depth.is_none())
+                .map_or(&[], |d| &d.wet[..])
+        };
+        warnings.extend(checks::kumai_warning(ship, deep_wet));
 
         let t = Instant::now();
         let responses = responses(ship, &modes, &model, &plan, &grids, &|d, n| {

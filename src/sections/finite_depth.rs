@@ -306,13 +306,13 @@ impl DepthCorrection {
             return vec![0.0; sources.len()];
         };
         let tail = 1.0 + (-2.0 * k0 * self.depth).exp();
-        let down = (-2.0 * k0 * self.depth).exp();
         sources
             .iter()
             .map(|panel| {
-                let up = exponential_moment(panel, k0, k0);
-                let below = exponential_moment(panel, -k0, k0);
-                (up + down * below).re / tail
+                // f = [e^{k₀z} + e^{−k₀(z+2h)}]/(1 + e^{−2k₀h}), each term ≤ 1.
+                let up = exponential_moment(panel, k0, k0, 0.0);
+                let below = exponential_moment(panel, -k0, k0, -2.0 * k0 * self.depth);
+                (up + below).re / tail
             })
             .collect()
     }
@@ -480,7 +480,7 @@ impl DepthCorrection {
             }
             previous = Some((panel.b, end));
             if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
-                moments[(2 * m, j)] = exponential_moment(panel, k, k).re;
+                moments[(2 * m, j)] = exponential_moment(panel, k, k, 0.0).re;
             }
         }
         if self.poles.is_some() {
@@ -593,9 +593,9 @@ fn propagating_factor(x: f64) -> f64 {
     4.0 * std::f64::consts::PI * 0.25 * (1.0 + e) * (1.0 + e) / (2.0 * x * e + 0.5 * (1.0 - e * e))
 }
 
-/// ∫_panel e^{a z + i b y} ds.
-fn exponential_moment(panel: &Panel, a: f64, b: f64) -> Complex64 {
-    let w = |q: [f64; 2]| Complex64::new(a * q[1], b * q[0]);
+/// ∫_panel e^{a z + c + i b y} ds.
+fn exponential_moment(panel: &Panel, a: f64, b: f64, c: f64) -> Complex64 {
+    let w = |q: [f64; 2]| Complex64::new(a * q[1] + c, b * q[0]);
     let (wa, wb) = (w(panel.a), w(panel.b));
     panel.length() * exp_mean(wb - wa, wa.exp(), wb.exp())
 }

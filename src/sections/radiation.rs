@@ -169,8 +169,8 @@ pub struct SymmetricSolution {
     /// The panel moments v_j of [`wave_moments`] (zero at ω = ∞); in
     /// finite depth v̂_j of [`DepthCorrection::wave_moments`].
     wave_moments: Vec<f64>,
-    /// N₀ of the far field φ → i N₀ f(z) e^{−ik₀|y|} C/2 … (2π in deep
-    /// water).
+    /// N₀ of the far field φ → i N₀ f(z) e^{−ik₀|y|} C (2π in deep
+    /// water), C of [`SymmetricSolution::far_field`].
     propagating_factor: f64,
 }
 

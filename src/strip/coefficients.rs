@@ -2,8 +2,9 @@
 //! wave-frequency grid: A_kl(ω_e), B_kl(ω_e), C_kl and E_k(ω₀) split into
 //! Froude–Krylov and diffraction (docs/theory.md §5–7).
 //!
-//! Encounter frequency (docs/theory.md §1, deep water): ω_e = ω₀ − k U cos β,
-//! k = ω₀²/g. In following and quartering seas ω_e can vanish or turn
+//! Encounter frequency (docs/theory.md §1): ω_e = ω₀ − k U cos β, with
+//! k = ω₀²/g in deep water and the root of ω₀² = g k tanh kh in depth h
+//! (the model's [`Water`]). In following and quartering seas ω_e can vanish or turn
 //! negative. The engine keeps the sign of ω_e (all complex amplitudes are
 //! for exp(+iω_e t)); A and B are even in ω_e and use the sections at
 //! |ω_e|; the diffraction integral at ω_e < 0 is the conjugate of the one
@@ -40,7 +41,7 @@ pub fn min_encounter_frequency(water: &Water, length: f64) -> f64 {
     1e-3 * (water.gravity / length).sqrt()
 }
 
-/// ω_e = ω₀ − (ω₀²/g) U cos β, with |ω_e| floored (sign kept, + at 0).
+/// ω_e = ω₀ − k(ω₀) U cos β (k of `water`), with |ω_e| floored (sign kept, + at 0).
 pub fn encounter_frequency(
     omega_wave: f64,
     speed: f64,
@@ -171,6 +172,11 @@ impl<'a> StripModel<'a> {
         length_pp: f64,
         water: Water,
     ) -> StripModel<'a> {
+        debug_assert_eq!(
+            sections.depth(),
+            water.depth.metres(),
+            "the sections were solved in another water depth than the model's"
+        );
         let table = TabulatedSections::new(sections);
         let station_x: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         let mut breaks = station_x.clone();

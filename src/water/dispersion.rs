@@ -14,8 +14,8 @@
 //! Tested against a 40-digit mpmath table over kh 1e-4 … 50
 //! (tests/data/dispersion_mpmath.csv) to 1e-13. With it: the group
 //! velocity, the incident potential's depth factor and the inversion of
-//! the encounter frequency (no longer a quadratic). Not yet used by the
-//! pipeline stages, which are deep-water only (docs/theory.md §1.6).
+//! the encounter frequency (no longer a quadratic). Used by every stage
+//! through [`super::Water`] when a depth is given (docs/theory.md §1.6).
 
 /// kh of the wave of ω²h/g = `y` (the root of x tanh x = y); NaN for a
 /// negative or non-finite `y`, 0 for y = 0.

@@ -63,8 +63,8 @@ fn box_barge_ratios_follow_a_3d_panel_code() {
 }
 
 /// The 2-node wet frequency of the shipped 1000-footer falls monotonically
-/// as the water gets shallower (the added mass grows): h/T = ∞, 4, 2, 1.5
-/// (the figures are in the README: 0.3298, 0.3205, 0.2920, 0.2616 Hz).
+/// as the water gets shallower (the added mass grows): h/T = ∞, 4, 2, 1.5, 1.2
+/// (the figures are in the README: 0.3298, 0.3205, 0.2920, 0.2616, 0.2137 Hz).
 /// Its zero-speed wet modes on the sections of the file's plan, as
 /// `springing run` computes them; and the report's depth study, on its
 /// four section frequencies around the resonance, agrees with them to
@@ -83,7 +83,7 @@ fn wet_two_node_frequency_falls_as_the_water_gets_shallower() {
     .expect("study")
     .expect("a 2-node mode");
     let mut previous = f64::INFINITY;
-    for ratio in [None, Some(4.0), Some(2.0), Some(1.5)] {
+    for ratio in [None, Some(4.0), Some(2.0), Some(1.5), Some(1.2)] {
         let ship = deep
             .clone()
             .at_depth(ratio.map(|r| r * draft), "water_depth")

@@ -101,7 +101,7 @@ fn pairs(h: f64) -> Vec<([f64; 2], [f64; 2])> {
 /// The integral form equals John's series to 1e-9 of the largest of |G|
 /// and 1 (value) and of |∇G| (gradient), at h/T = 1.05 … 20 for a draft of
 /// 10 m and K from 1e-3 to 2 /m (K T 0.01 … 20): 1e-9 leaves room for the
-/// series' and the quadrature's rounding; measured below 1e-11.
+/// series' and the quadrature's rounding; measured 5.0e-11.
 #[test]
 fn integral_form_equals_johns_series() {
     let mut worst = 0.0_f64;

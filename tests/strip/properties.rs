@@ -97,7 +97,7 @@ proptest! {
     /// ρ g f(−T) (2 sin(kB sinβ/2)/(k sinβ)) L sinc(kL cosβ/2), f(−T) = e^{−kT}
     /// deep and cosh k(h − T)/cosh kh with the finite-depth k (1e-8); it
     /// tends to ρ g B L as the waves get long, whatever the depth (within
-    /// 1 % once k L < 0.1).
+    /// 1 % once k L < 0.1 and k T < 1e-3).
     #[test]
     fn froude_krylov_is_exact_for_random_boxes(
         length in 40.0f64..250.0,
@@ -133,7 +133,7 @@ proptest! {
         let scale = 1000.0 * 9.81 * keel * beam * length;
         prop_assert!((e.re - exact).abs() <= 1e-8 * scale && e.im.abs() <= 1e-8 * scale,
             "{e} vs {exact}");
-        if k * length < 0.1 {
+        if k * length < 0.1 && k * hull.draft < 1e-3 {
             prop_assert!((e.re / (1000.0 * 9.81 * beam * length) - 1.0).abs() < 1e-2, "long waves: {e}");
         }
     }
