@@ -164,6 +164,8 @@ pub struct ConditionTable {
     pub speed_knots: f64,
     /// Wave heading β, degrees (180 head seas).
     pub heading_deg: f64,
+    /// Reserved: refused (depths per condition are not supported yet).
+    pub water_depth: Option<f64>,
 }
 
 /// `[analysis.frequencies]`.

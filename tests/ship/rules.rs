@@ -206,6 +206,7 @@ const CASES: &[Case] = &[
     case(B, "heading_deg = 180.0", "heading_deg = 400.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
     case(B, "heading_deg = 180.0", "heading_deg = -90.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
     case(B, "heading_deg = 180.0", "heading_deg = 360.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
+    case(B, "heading_deg = 180.0", "heading_deg = 180.0\nwater_depth = 19.0", "condition[0].water_depth", "no water depth: depths per condition are not supported yet"),
     // [hull], parametric
     case(B, "draft = 2.5", "draft = 0.0", "hull.draft", "a positive finite draft in m"),
     case(B, "beam = 10.0", "beam = -10.0", "hull.beam", "a positive finite beam in m"),

@@ -118,6 +118,13 @@ pub(super) fn conditions(
             c.heading_deg,
             &mut p.0,
         );
+        if let Some(d) = c.water_depth {
+            p.push(
+                format!("condition[{i}].water_depth"),
+                d,
+                "no water depth: depths per condition are not supported yet; remove the field and assess the whole file at one depth with `springing run FILE --water-depth H` (docs/theory.md §4.13)",
+            );
+        }
         if !has_hull {
             p.push(
                 format!("condition[{i}]"),
