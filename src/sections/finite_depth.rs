@@ -31,7 +31,8 @@
 //!
 //! **Quadrature.** The poles at K and k₀ are subtracted: with ρ_p the
 //! residue of the integrand at p (ρ_K = 2e^{KY} cos KX, ρ_{k₀} =
-//! −(N₀/π) f(z) f(z_Q) cos k₀X) and L = 2k₀,
+//! −(N₀/π) f(z) f(z_Q) cos k₀X) and L the larger of the decay's end and
+//! k₀ plus two pieces,
 //!
 //! ```text
 //! PV∫₀^∞ g dk = Σ_m w_m g(k_m) + Σ_p ρ_p c_p,
@@ -39,7 +40,7 @@
 //! ```
 //!
 //! on composite 16-point Gauss–Legendre pieces with breakpoints at 0, K,
-//! k₀, L (K and k₀ replaced by their midpoint when they nearly coincide): the pieces are at most 14/X_max long (X_max the largest
+//! k₀ (replaced by their midpoint when they nearly coincide) and L: the pieces are at most 14/X_max long (X_max the largest
 //! horizontal distance, the cos kX oscillation) and 2.5/h (the poles of F
 //! at ±i k_n, k₁ > π/2h), and run to 38/(2h − Δ_max) (the decay, Δ_max
 //! the largest vertical distance); a piece starting at k is at most
@@ -158,8 +159,8 @@ impl DepthCorrection {
             } else {
                 breaks.extend([k, k0]);
             }
-            breaks.push(2.0 * k0);
-            end = end.max(2.0 * k0);
+            // L: past k₀ by two pieces, and at least to the decay's end.
+            end = pole_limit(k0, k_decay, piece);
         }
         if end > *breaks.last().unwrap_or(&0.0) {
             breaks.push(end);
@@ -187,7 +188,7 @@ impl DepthCorrection {
         }
         let poles = match (subtract, k_deep, k0) {
             (true, Some(k), Some(k0)) => {
-                let limit = 2.0 * k0;
+                let limit = pole_limit(k0, k_decay, piece);
                 let c = |p: f64| {
                     let sum: f64 = nodes
                         .iter()
@@ -556,6 +557,13 @@ pub struct Influences {
     pub derivative: Mat<f64>,
     /// Value rows, one per point that asked for it.
     pub value: Mat<f64>,
+}
+
+/// The end L of the pole-subtracted range: two pieces past k₀ (a piece
+/// there being at most 2k₀ long, F's pole at −k₀), and at least to the
+/// end of the decay `k_decay`, beyond which the integrand is negligible.
+fn pole_limit(k0: f64, k_decay: f64, piece: f64) -> f64 {
+    k_decay.max(k0 + 2.0 * piece.min(2.0 * k0))
 }
 
 /// 2/(k − K) − 1/k (−1/k at ω = ∞).
