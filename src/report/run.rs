@@ -95,15 +95,7 @@ pub fn results_json(a: &Assessment) -> Value {
                    "added_mass_factor": a.added_mass_factors[m.index]})
         })
         .collect();
-    let wet: Vec<Value> = a
-        .wet
-        .iter()
-        .map(|w| {
-            json!({"name": modes.modes[w.index].name(), "omega": w.omega,
-                   "frequency_hz": w.frequency_hz, "dry_share": w.dry_share,
-                   "converged": w.converged, "coordinates": w.coordinates})
-        })
-        .collect();
+    let wet = wet_modes_json(modes, &a.wet);
     let conditions: Vec<Value> = a
         .conditions
         .iter()
@@ -857,19 +849,24 @@ fn wet_frequencies_by_depth(s: &mut String, a: &Assessment) {
     );
 }
 
+/// The wet modes as results.json lists them (`wet_modes`).
+fn wet_modes_json(
+    modes: &crate::beam::DryModes,
+    wet: &[crate::response::wet::WetMode],
+) -> Vec<Value> {
+    wet.iter()
+        .map(|w| {
+            json!({"name": modes.modes[w.index].name(), "omega": w.omega,
+                   "frequency_hz": w.frequency_hz, "dry_share": w.dry_share,
+                   "converged": w.converged, "coordinates": w.coordinates})
+        })
+        .collect()
+}
+
 /// `wet_modes_by_depth` of results.json: the run's own depth (the wet modes
 /// as in `wet_modes`), then every depth of the study (rigid and 2-node).
 fn wet_modes_by_depth(a: &Assessment) -> Value {
-    let modes = &a.modes;
-    let entry = |w: &[crate::response::wet::WetMode]| -> Vec<Value> {
-        w.iter()
-            .map(|w| {
-                json!({"name": modes.modes[w.index].name(), "omega": w.omega,
-                       "frequency_hz": w.frequency_hz, "dry_share": w.dry_share,
-                       "converged": w.converged, "coordinates": w.coordinates})
-            })
-            .collect()
-    };
+    let entry = |w: &[crate::response::wet::WetMode]| wet_modes_json(&a.modes, w);
     let draft = a.ship.hull.as_ref().map(|h| h.draft);
     let own = a.ship.water.depth.metres();
     let mut list = vec![json!({

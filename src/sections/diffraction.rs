@@ -46,14 +46,7 @@ fn incident_normal_velocity(panel: &Panel, omega: f64, water: &Water) -> Complex
     let k = water.wave_number(omega);
     let [y, z] = panel.midpoint();
     let n = panel.normal();
-    let depth = water.depth.metres();
-    let q = incident_depth_weight(k, depth);
-    // f' = k [e^{kz} − e^{−k(z+2h)}]/(1 + q): no e^{−2kz} that could overflow.
-    let image = depth.map_or(0.0, |h| (-k * (z + 2.0 * h)).exp());
-    let (f, df) = (
-        water.depth_factor(k, z),
-        k * ((k * z).exp() - image) / (1.0 + q),
-    );
+    let (f, df) = (water.depth_factor(k, z), water.depth_factor_slope(k, z));
     Complex64::new(0.0, water.gravity / omega)
         * (-k * f * (k * y).sin() * n[0] + df * (k * y).cos() * n[1])
 }

@@ -240,13 +240,10 @@ impl DepthCorrection {
         let Some(k0) = self.k0 else {
             return [0.0, 0.0];
         };
-        let h = self.depth;
-        let (e, down, tail) = (
-            (k0 * z).exp(),
-            (-2.0 * k0 * (z + h)).exp(),
-            1.0 + (-2.0 * k0 * h).exp(),
-        );
-        [e * (1.0 + down) / tail, k0 * e * (1.0 - down) / tail]
+        [
+            dispersion::depth_factor(k0, z, self.depth),
+            dispersion::depth_factor_slope(k0, z, self.depth),
+        ]
     }
 
     /// Re D and its gradient (∂/∂y, ∂/∂z at P) for one source point
@@ -480,8 +477,14 @@ impl DepthCorrection {
                 moments[(2 * i + 1, j)] = up.re;
             }
             previous = Some((panel.b, end));
-            if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
-                moments[(2 * m, j)] = exponential_moment(panel, k, k, 0.0).re;
+        }
+        // The deep pole's moments ∫ e^{Kz} cos Ky ds: the deep solver's.
+        if let (Some(_), Some(k)) = (self.poles, self.k_deep) {
+            for (j, v) in super::radiation::wave_moments(k, sources)
+                .into_iter()
+                .enumerate()
+            {
+                moments[(2 * m, j)] = v;
             }
         }
         if self.poles.is_some() {

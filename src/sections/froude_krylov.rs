@@ -29,7 +29,7 @@ pub fn froude_krylov_integral(
     depth: Option<f64>,
 ) -> f64 {
     let deep = exponential_integral(shape, k, k * sin_beta);
-    let q = depth.map_or(0.0, |h| (-2.0 * k * h).exp());
+    let q = super::diffraction::incident_depth_weight(k, depth);
     if q > 0.0 {
         (deep + q * exponential_integral(shape, -k, k * sin_beta)) / (1.0 + q)
     } else {

@@ -66,6 +66,13 @@ pub fn depth_factor(wave_number: f64, z: f64, depth: f64) -> f64 {
     (k * z).exp() * (1.0 + (-2.0 * k * (z + depth)).exp()) / (1.0 + (-2.0 * k * depth).exp())
 }
 
+/// Its slope ∂/∂z [cosh k(z + h)/cosh kh] = k sinh k(z + h)/cosh kh, in the
+/// same form: k e^{kz} (1 − e^{−2k(z+h)}) / (1 + e^{−2kh}).
+pub fn depth_factor_slope(wave_number: f64, z: f64, depth: f64) -> f64 {
+    let k = wave_number;
+    k * (k * z).exp() * (1.0 - (-2.0 * k * (z + depth)).exp()) / (1.0 + (-2.0 * k * depth).exp())
+}
+
 /// The circular frequency ω = √(g k tanh kh) of wave number k, rad/s.
 pub fn wave_frequency(wave_number: f64, gravity: f64, depth: f64) -> f64 {
     (gravity * wave_number * (wave_number * depth).tanh()).sqrt()

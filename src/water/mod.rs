@@ -98,6 +98,15 @@ impl Water {
         }
     }
 
+    /// Its slope ∂/∂z at z ≤ 0: k sinh k(z + h)/cosh kh, k e^{kz} in deep
+    /// water.
+    pub fn depth_factor_slope(&self, wave_number: f64, z: f64) -> f64 {
+        match self.depth {
+            Depth::Infinite => wave_number * (wave_number * z).exp(),
+            Depth::Finite(h) => dispersion::depth_factor_slope(wave_number, z, h),
+        }
+    }
+
     /// ω_e = ω₀ − k(ω₀) U cos β, unfloored (rad/s).
     pub fn encounter_frequency(&self, omega_wave: f64, speed: f64, heading: f64) -> f64 {
         omega_wave - self.wave_number(omega_wave) * speed * heading.cos()
