@@ -37,6 +37,7 @@
 
 pub mod checks;
 pub mod depth_study;
+pub mod depths;
 pub mod grid;
 pub mod plan;
 pub mod resources;
@@ -124,6 +125,8 @@ impl WaveGrid {
 /// One condition: its response and its sea states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConditionResult {
+    /// Water depth h, m (None: deep water).
+    pub water_depth: Option<f64>,
     /// The response in the mean wave direction.
     pub response: ConditionResponse,
     /// The wave-frequency grid of the mean direction, before refinement.
@@ -151,6 +154,10 @@ pub struct Assessment {
     pub sections: HullSections,
     /// Wet modes (zero speed), every mode.
     pub wet: Vec<WetMode>,
+    /// The wet modes (zero speed, every mode) at the file's other depths
+    /// (its conditions' and areas' `water_depth`), in [`Ship::depths`]'
+    /// order after the run's own.
+    pub wet_at_file_depths: Vec<depth_study::DepthWetModes>,
     /// The rigid and 2-node wet modes from h/T = 1.2 to deep water
     /// ([`depth_study`]; None without a 2-node mode).
     pub wet_by_depth: Option<Vec<depth_study::DepthWetModes>>,
@@ -263,12 +270,21 @@ pub struct ConditionModel {
 }
 
 impl ConditionModel {
-    /// The coefficients of `ship` in `condition` (long-crested).
+    /// The coefficients of `ship` in `condition` (long-crested), at the
+    /// condition's own depth if it has one, else in the ship's water.
     pub fn new(
         ship: &Ship,
         condition: crate::ship::Condition,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<ConditionModel, Error> {
+        // A condition with a depth of its own is solved at it.
+        let at;
+        let ship = if condition.water_depth.is_some() {
+            at = depths::ship_in(ship, ship.depth_of(&condition));
+            &at
+        } else {
+            ship
+        };
         let plan = Plan::single(ship, condition);
         let modes = dry_modes(ship)?;
         let (sections, _) = sections(ship, &modes, &plan, &SectionSolver::default(), progress)?;
@@ -289,6 +305,28 @@ impl ConditionModel {
 }
 
 impl Assessment {
+    /// The zero-speed wet modes at water depth `depth` (m; None: deep
+    /// water), one of the run's ([`Ship::depths`]): the run's own
+    /// ([`Assessment::wet`]) or one of [`Assessment::wet_at_file_depths`];
+    /// empty at any other depth.
+    pub fn wet_at(&self, depth: Option<f64>) -> &[WetMode] {
+        if depth == self.ship.water.depth.metres() {
+            return &self.wet;
+        }
+        self.wet_at_file_depths
+            .iter()
+            .find(|d| d.water_depth == depth)
+            .map_or(&[], |d| &d.wet[..])
+    }
+
+    /// The water of the run at depth `depth` (m; None: deep water): the
+    /// run's density and gravity.
+    pub fn water_at(&self, depth: Option<f64>) -> crate::water::Water {
+        self.ship
+            .water
+            .with_depth(depth.map_or(crate::water::Depth::Infinite, crate::water::Depth::Finite))
+    }
+
     /// Runs the pipeline with the default section numerics and limits.
     /// `progress(stage, done, total)` is called from worker threads.
     pub fn new(
@@ -315,7 +353,7 @@ impl Assessment {
     /// The resources a run of `ship` is expected to need (what
     /// [`Assessment::with_options`] checks against its limits first).
     pub fn estimate(ship: &Ship) -> resources::Estimate {
-        resources::Estimate::of(ship, Plan::of(ship).directions.len())
+        resources::Estimate::of(ship, directions(&depths::depth_groups(ship)))
     }
 
     /// [`Assessment::new`] with explicit [`Options`]: the stages in order,
@@ -328,99 +366,175 @@ impl Assessment {
         let mut timings = Timings::default();
         let mut warnings: Vec<String> = ship.warnings.iter().map(|w| w.to_string()).collect();
         warnings.extend(checks::equilibrium_warning(ship));
-        let plan = Plan::of(ship);
-        let estimate = resources::Estimate::of(ship, plan.directions.len());
+        let groups = depths::depth_groups(ship);
+        let estimate = resources::Estimate::of(ship, directions(&groups));
         options.limits.check(&estimate)?;
 
         let t = Instant::now();
         let modes = dry_modes(ship)?;
         timings.dry_modes = t.elapsed().as_secs_f64();
 
-        let t = Instant::now();
-        let (sections, solved) =
-            sections(ship, &modes, &plan, &options.section_solver, &|d, n| {
-                progress(Stage::Sections, d, n)
-            })?;
-        timings.sections = t.elapsed().as_secs_f64();
-        if solved.capped {
-            warnings.push(format!(
-                "sections solved up to ω = {:.3} rad/s (ω²B/2g = {MAX_SECTION_FREQUENCY_PARAMETER}); higher encounter frequencies use the values there",
-                solved.top
-            ));
-        }
-
-        let t = Instant::now();
-        let model = response_model(ship, &modes, &sections)?;
-        timings.strip_and_wet_modes = t.elapsed().as_secs_f64();
-        warnings.extend(checks::convergence_warnings(&modes, &model.wet));
-        let grids = plan.wave_grids(ship, &plan::resonances(ship, &modes, &model.wet));
-        warnings.extend(grids.warnings.iter().cloned());
-
-        let t = Instant::now();
-        let wet_by_depth = match model.wet.iter().find(|w| w.kind.is_two_node()) {
-            Some(w2) => {
-                depth_study::wet_modes_by_depth(ship, &modes, w2.omega, &options.section_solver)?
+        let mut solved = Vec::with_capacity(groups.len());
+        let mut wet_by_depth = None;
+        let mut numbered: Vec<(usize, ConditionResult)> = Vec::new();
+        let mut parts = Vec::new();
+        for (g, group) in groups.iter().enumerate() {
+            let at = &group.ship;
+            let t = Instant::now();
+            let (sections, frequencies) =
+                sections(at, &modes, &group.plan, &options.section_solver, &|d, n| {
+                    progress(Stage::Sections, d, n)
+                })?;
+            timings.sections += t.elapsed().as_secs_f64();
+            if frequencies.capped {
+                push_once(&mut warnings, format!(
+                    "sections{} solved up to ω = {:.3} rad/s (ω²B/2g = {MAX_SECTION_FREQUENCY_PARAMETER}); higher encounter frequencies use the values there",
+                    depths::at_depth_words(&groups, g),
+                    frequencies.top
+                ));
             }
-            None => None,
-        };
-        timings.depth_study = t.elapsed().as_secs_f64();
-        // Kumai's estimate is a deep-water one: a finite-depth run is
-        // compared through the study's deep-water wet modes.
-        let deep_wet: &[WetMode] = if ship.water.is_deep() {
-            &model.wet
-        } else {
-            wet_by_depth
-                .iter()
-                .flatten()
-                .find(|d| d.water_depth.is_none())
-                .map_or(&[], |d| &d.wet[..])
-        };
-        warnings.extend(checks::kumai_warning(ship, deep_wet));
 
-        let t = Instant::now();
-        let responses = responses(ship, &modes, &model, &plan, &grids, &|d, n| {
-            progress(Stage::Responses, d, n)
-        });
-        timings.responses = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            let model = response_model(at, &modes, &sections)?;
+            timings.strip_and_wet_modes += t.elapsed().as_secs_f64();
+            for w in checks::convergence_warnings(&modes, &model.wet) {
+                push_once(&mut warnings, w);
+            }
+            let grids = group
+                .plan
+                .wave_grids(at, &plan::resonances(at, &modes, &model.wet));
+            warnings.extend(grids.warnings.iter().cloned());
 
-        let t = Instant::now();
-        let statistics = statistics::SeaStatistics::new(ship, &modes, &model, &plan, &responses);
-        let conditions: Vec<ConditionResult> = plan
-            .conditions
-            .par_iter()
-            .map(|c| {
-                let main = plan.direction_of(c);
-                ConditionResult {
-                    response: responses[main].clone(),
-                    wave_grid: WaveGrid::of(&grids.omega[main], grids.source),
-                    sea_states: statistics.condition(c),
+            if g == 0 {
+                let t = Instant::now();
+                wet_by_depth = match model.wet.iter().find(|w| w.kind.is_two_node()) {
+                    Some(w2) => depth_study::wet_modes_by_depth(
+                        at,
+                        &modes,
+                        w2.omega,
+                        &options.section_solver,
+                    )?,
+                    None => None,
+                };
+                timings.depth_study = t.elapsed().as_secs_f64();
+                // Kumai's estimate is a deep-water one: a finite-depth run
+                // is compared through the study's deep-water wet modes.
+                let deep_wet: &[WetMode] = if at.water.is_deep() {
+                    &model.wet
+                } else {
+                    wet_by_depth
+                        .iter()
+                        .flatten()
+                        .find(|d| d.water_depth.is_none())
+                        .map_or(&[], |d| &d.wet[..])
+                };
+                warnings.extend(checks::kumai_warning(ship, deep_wet));
+            }
+
+            if group.reports() {
+                let t = Instant::now();
+                let responses = responses(at, &modes, &model, &group.plan, &grids, &|d, n| {
+                    progress(Stage::Responses, d, n)
+                });
+                timings.responses += t.elapsed().as_secs_f64();
+
+                let t = Instant::now();
+                let statistics =
+                    statistics::SeaStatistics::new(at, &modes, &model, &group.plan, &responses);
+                let results: Vec<ConditionResult> = group
+                    .plan
+                    .conditions
+                    .par_iter()
+                    .map(|c| {
+                        let main = group.plan.direction_of(c);
+                        ConditionResult {
+                            water_depth: group.water_depth,
+                            response: responses[main].clone(),
+                            wave_grid: WaveGrid::of(&grids.omega[main], grids.source),
+                            sea_states: statistics.condition(c),
+                        }
+                    })
+                    .collect();
+                numbered.extend(group.numbers.iter().copied().zip(results));
+                if let Some(route) = &ship.route {
+                    parts.push(route::Components::of(route, &group.areas, &statistics));
                 }
-            })
-            .collect();
+                timings.statistics += t.elapsed().as_secs_f64();
+            }
+            solved.push(Solved {
+                wet: model.wet.clone(),
+                added_mass_factors: model.strip.added_mass_factors.clone(),
+                cuts: model.summation.cuts.clone(),
+                midship_cut: model.cut_near(0.5 * ship.length_pp),
+                frequencies,
+                sections,
+            });
+        }
+        numbered.sort_by_key(|(n, _)| *n);
+        let conditions = numbered.into_iter().map(|(_, c)| c).collect();
+        let t = Instant::now();
         let route = ship
             .route
             .as_ref()
-            .map(|r| route::assess(ship, r, &statistics));
-        timings.statistics = t.elapsed().as_secs_f64();
-        let (cuts, wet) = (model.summation.cuts.clone(), model.wet.clone());
-        let added_mass_factors = model.strip.added_mass_factors.clone();
-        let midship_cut = model.cut_near(0.5 * ship.length_pp);
-        drop(model);
+            .map(|r| route::assess(ship, r, route::Components::join(parts)));
+        timings.statistics += t.elapsed().as_secs_f64();
+
+        let mut solved = solved.into_iter();
+        let own = solved.next().expect("the run's own depth is group 0");
+        let wet_at_file_depths = groups[1..]
+            .iter()
+            .zip(solved)
+            .map(|(g, s)| depth_study::DepthWetModes {
+                water_depth: g.water_depth,
+                depth_over_draft: g
+                    .water_depth
+                    .map(|h| h / ship.hull.as_ref().map_or(1.0, |x| x.draft)),
+                wet: s.wet,
+            })
+            .collect();
         Ok(Assessment {
             ship: ship.clone(),
             modes,
-            sections,
-            wet,
+            sections: own.sections,
+            wet: own.wet,
+            wet_at_file_depths,
             wet_by_depth,
-            added_mass_factors,
-            cuts,
-            midship_cut,
-            section_frequency_limit: (solved.top, solved.capped),
+            added_mass_factors: own.added_mass_factors,
+            cuts: own.cuts,
+            midship_cut: own.midship_cut,
+            section_frequency_limit: (own.frequencies.top, own.frequencies.capped),
             estimate,
             conditions,
             route,
             timings,
             warnings,
         })
+    }
+}
+
+/// What one depth group leaves for the assessment.
+struct Solved {
+    sections: HullSections,
+    frequencies: SectionFrequencies,
+    wet: Vec<WetMode>,
+    added_mass_factors: Vec<f64>,
+    cuts: Vec<f64>,
+    midship_cut: usize,
+}
+
+/// Every direction the groups solve.
+fn directions(groups: &[depths::DepthGroup]) -> usize {
+    groups
+        .iter()
+        .filter(|g| g.reports())
+        .map(|g| g.plan.directions.len())
+        .sum()
+}
+
+/// Adds `warning` unless it is already there (the depths' groups repeat
+/// the ones that do not depend on the depth).
+fn push_once(warnings: &mut Vec<String>, warning: String) {
+    if !warnings.contains(&warning) {
+        warnings.push(warning);
     }
 }

@@ -31,6 +31,9 @@ pub fn section_grid(lo: f64, hi: f64, count: usize) -> Vec<f64> {
 pub struct Plan {
     /// The conditions reported (the file's, or 0 kn in head seas).
     pub conditions: Vec<Condition>,
+    /// The number of each condition in the run's reports and messages
+    /// (0, 1, … unless the run has several depths, [`super::depths`]).
+    pub numbers: Vec<usize>,
     /// Every (speed, heading) solved: the conditions and the spreading
     /// directions of the sea states around them.
     pub directions: Vec<Condition>,
@@ -107,6 +110,7 @@ impl Plan {
             None => grid::wave_band(&spectra, ship.length_pp, &ship.water),
         };
         Plan {
+            numbers: (0..conditions.len()).collect(),
             conditions,
             directions,
             band,
@@ -173,7 +177,7 @@ impl Plan {
                 "the wave-frequency grid {:.3}…{:.3} rad/s of [analysis.frequencies]",
                 span.0, span.1
             );
-            for (i, c) in conditions.iter().enumerate() {
+            for (&i, c) in self.numbers.iter().zip(conditions) {
                 for gap in grid::resonance_gaps(span, c, resonances, ship.length_pp, &ship.water) {
                     let at: Vec<String> = gap.meets_at.iter().map(|w| format!("{w:.3}")).collect();
                     let meets = if at.is_empty() {
@@ -213,12 +217,13 @@ impl Plan {
         for d in directions {
             let (values, uncovered) =
                 grid::default_wave_grid(band, d, resonances, ship.length_pp, &ship.water);
-            if let Some(i) = conditions.iter().position(|c| find(&[*c], d).is_some()) {
+            if let Some(j) = find(conditions, d).filter(|&j| j < self.numbers.len()) {
+                let i = self.numbers[j];
                 for (mode, at) in uncovered {
                     let at: Vec<String> = at.iter().map(|w| format!("{w:.2}")).collect();
                     warnings.push(format!(
                         "condition {i} ({}): the wet {mode} resonance is also met at ω₀ = {} rad/s, by waves shorter than L_pp/{:.0}; the grid does not reach them",
-                        label(d),
+                        label(&conditions[j]),
                         at.join(", "),
                         1.0 / grid::SHORTEST_RESONANT_WAVE
                     ));
@@ -250,11 +255,16 @@ pub fn resonances(ship: &Ship, modes: &DryModes, wet: &[WetMode]) -> Vec<Resonan
         .collect()
 }
 
-/// Index of the direction `c` in `list` (same speed, same heading mod 2π).
+/// True if `a` and `b` are the same wave direction: the same speed and the
+/// same heading mod 2π (their depths are not compared: a plan is solved at
+/// one depth).
+pub fn same_direction(a: &Condition, b: &Condition) -> bool {
+    a.speed == b.speed && (a.heading - b.heading).rem_euclid(std::f64::consts::TAU) < 1e-12
+}
+
+/// Index of the direction `c` in `list` ([`same_direction`]).
 fn find(list: &[Condition], c: &Condition) -> Option<usize> {
-    list.iter().position(|d| {
-        d.speed == c.speed && (d.heading - c.heading).rem_euclid(std::f64::consts::TAU) < 1e-12
-    })
+    list.iter().position(|d| same_direction(d, c))
 }
 
 /// Number of flexible modes whose resonances the grid must cover.
@@ -262,7 +272,10 @@ pub fn resonant_mode_count(ship: &Ship, modes: &DryModes) -> usize {
     ship.analysis.resonant_modes.min(modes.flexible().count())
 }
 
-/// "0 kn, 180°" for messages.
+/// "0 kn, 180°" for messages, with ", h = 19 m" in finite depth.
 fn label(c: &Condition) -> String {
-    format!("{} kn, {}°", c.speed_knots, c.heading_deg)
+    match c.water_depth {
+        Some(h) => format!("{} kn, {}°, h = {h} m", c.speed_knots, c.heading_deg),
+        None => format!("{} kn, {}°", c.speed_knots, c.heading_deg),
+    }
 }

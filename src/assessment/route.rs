@@ -102,6 +102,8 @@ pub struct OperatingContribution {
 pub struct AreaResult {
     /// Name.
     pub name: String,
+    /// Water depth h, m (None: deep water).
+    pub water_depth: Option<f64>,
     /// Fraction of the time at sea.
     pub fraction_of_time: f64,
     /// H_s class centres, m.
@@ -166,37 +168,59 @@ struct Component {
     short_term: ShortTerm,
 }
 
-/// Every component of `route` evaluated on `statistics` (in parallel).
-fn components(route: &Route, statistics: &SeaStatistics) -> Vec<Component> {
-    let mut jobs = Vec::new();
-    for (a, area) in route.areas.iter().enumerate() {
-        for (c, (r, _, cell)) in area.cells.iter().enumerate() {
-            for (o, p) in route.operating_at(area.hs[*r]) {
-                let weight = area.fraction_of_time * cell.probability * p;
-                if weight > 0.0 {
-                    jobs.push((a, c, o, weight));
+/// The short-term components of some of a route's areas, each evaluated
+/// on the statistics of its area's depth, with weights not yet normalized
+/// over the route ([`assess`] does that once all depths are in).
+pub struct Components(Vec<Component>);
+
+impl Components {
+    /// The components of the areas `areas` (indices into `route.areas`)
+    /// on `statistics`, the sea-state statistics solved at those areas'
+    /// depth (in parallel).
+    pub fn of(route: &Route, areas: &[usize], statistics: &SeaStatistics) -> Components {
+        let mut jobs = Vec::new();
+        for &a in areas {
+            let area = &route.areas[a];
+            for (c, (r, _, cell)) in area.cells.iter().enumerate() {
+                for (o, p) in route.operating_at(area.hs[*r]) {
+                    let weight = area.fraction_of_time * cell.probability * p;
+                    if weight > 0.0 {
+                        jobs.push((a, c, o, weight));
+                    }
                 }
             }
         }
+        Components(
+            jobs.into_par_iter()
+                .map(|(a, c, o, weight)| Component {
+                    area: a,
+                    cell: c,
+                    operating: o,
+                    weight,
+                    short_term: statistics.short_term(
+                        &route.operating[o].condition,
+                        &route.areas[a].cells[c].2.sea,
+                    ),
+                })
+                .collect(),
+        )
     }
-    let total: f64 = jobs.iter().map(|j| j.3).sum();
-    jobs.into_par_iter()
-        .map(|(a, c, o, weight)| Component {
-            area: a,
-            cell: c,
-            operating: o,
-            weight: weight / total,
-            short_term: statistics.short_term(
-                &route.operating[o].condition,
-                &route.areas[a].cells[c].2.sea,
-            ),
-        })
-        .collect()
+
+    /// The components of several depths together.
+    pub fn join(parts: impl IntoIterator<Item = Components>) -> Components {
+        Components(parts.into_iter().flat_map(|p| p.0).collect())
+    }
 }
 
-/// The route assessment of `ship` (which must have a route).
-pub fn assess(ship: &Ship, route: &Route, statistics: &SeaStatistics) -> RouteResult {
-    let parts = components(route, statistics);
+/// The route assessment of `ship` (which must have a route) from the
+/// components of all its areas.
+pub fn assess(ship: &Ship, route: &Route, components: Components) -> RouteResult {
+    let mut parts = components.0;
+    parts.sort_by_key(|p| (p.area, p.cell, p.operating));
+    let total: f64 = parts.iter().map(|p| p.weight).sum();
+    for p in &mut parts {
+        p.weight /= total;
+    }
     let hours = route.hours_at_sea_per_year();
     let locations: Vec<(String, f64)> = ship
         .fatigue
@@ -205,7 +229,7 @@ pub fn assess(ship: &Ship, route: &Route, statistics: &SeaStatistics) -> RouteRe
         .unwrap_or_default();
     let annual_damage = annual_damage(&parts, hours, &locations);
     let shares = Shares::new(&annual_damage, hours);
-    let areas = area_results(route, &parts, &shares, locations.len());
+    let areas = area_results(ship, route, &parts, &shares, locations.len());
     let top_cells = top_cells(route, &parts, &shares);
     let operating = operating_contributions(route, &parts, &shares);
     let largest_springing = largest_springing(route, &parts);
@@ -300,6 +324,7 @@ impl Shares {
 /// Per area: its share of the damage, per cell and in all, and its
 /// annual damage at every location.
 fn area_results(
+    ship: &Ship,
     route: &Route,
     parts: &[Component],
     shares: &Shares,
@@ -326,6 +351,7 @@ fn area_results(
             }
             AreaResult {
                 name: area.name.clone(),
+                water_depth: ship.depth_of_area(area),
                 fraction_of_time: area.fraction_of_time,
                 hs: area.hs.clone(),
                 tp: area.tp.clone(),

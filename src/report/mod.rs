@@ -50,7 +50,17 @@ impl Provenance {
             input_sha256,
             conventions: CONVENTIONS.to_string(),
             water_depth: ship.water.depth.metres(),
-            water: water_in_words(&ship.water),
+            water: water_of_run(ship),
+        }
+    }
+
+    /// The same provenance for an output computed in `water` alone (one
+    /// condition of a run with several depths).
+    pub fn in_water(self, water: &crate::water::Water) -> Provenance {
+        Provenance {
+            water_depth: water.depth.metres(),
+            water: water_in_words(water),
+            ..self
         }
     }
 
@@ -79,6 +89,27 @@ impl Provenance {
         format!(
             "# springing {} — input {} (sha256 {})\n# Conventions: {}\n# Water: {}\n",
             self.engine_version, self.input_file, self.input_sha256, self.conventions, self.water
+        )
+    }
+}
+
+/// The water of a run in words: [`water_in_words`] of the run's own water,
+/// and, when conditions or areas have depths of their own, those depths
+/// ("…, deep water; conditions and route areas with their own depth: 19 m").
+pub fn water_of_run(ship: &Ship) -> String {
+    let own = water_in_words(&ship.water);
+    let others: Vec<String> = ship
+        .depths()
+        .iter()
+        .skip(1)
+        .map(|d| d.map_or("deep water".to_string(), |h| format!("{h} m")))
+        .collect();
+    if others.is_empty() {
+        own
+    } else {
+        format!(
+            "{own}; conditions and route areas with their own depth: {}",
+            others.join(", ")
         )
     }
 }

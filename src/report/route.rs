@@ -44,6 +44,87 @@ fn largest_sea_state_springing(a: &Assessment) -> Option<(f64, String)> {
         .max_by(|x, y| x.0.total_cmp(&y.0))
 }
 
+/// "deep" or "19 m (h/T = 2.08)".
+fn depth_in_words(depth: Option<f64>, a: &Assessment) -> String {
+    match (depth, &a.ship.hull) {
+        (None, _) => "deep".to_string(),
+        (Some(h), Some(hull)) => format!("{h} m (h/T = {:.2})", h / hull.draft),
+        (Some(h), None) => format!("{h} m"),
+    }
+}
+
+/// The run's water depths and what was solved at each: the conditions
+/// (by number) and the route's areas.
+fn water_depths_in_words(a: &Assessment) -> String {
+    let depths = a.ship.depths();
+    let how = "`water_depth` on a `[[condition]]` or `[[area]]`, or `--water-depth` for the rest of the file";
+    if depths.len() == 1 {
+        return match depths[0] {
+            None => format!("deep water, every condition and area ({how} sets finite depths)"),
+            Some(h) => format!(
+                "{}, every condition and area (`--water-depth`)",
+                depth_in_words(Some(h), a)
+            ),
+        };
+    }
+    let parts: Vec<String> = depths
+        .iter()
+        .map(|&d| {
+            let numbers: Vec<usize> = a
+                .conditions
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.water_depth == d)
+                .map(|(i, _)| i)
+                .collect();
+            let areas: Vec<&str> = a
+                .ship
+                .route
+                .iter()
+                .flat_map(|r| r.areas.iter())
+                .filter(|ar| a.ship.depth_of_area(ar) == d)
+                .map(|ar| ar.name.as_str())
+                .collect();
+            let mut what = Vec::new();
+            if !numbers.is_empty() {
+                what.push(format!("conditions {}", ranges(&numbers)));
+            }
+            if !areas.is_empty() {
+                what.push(format!("areas {}", areas.join(", ")));
+            }
+            let what = if what.is_empty() {
+                "the run's wet modes only".to_string()
+            } else {
+                what.join("; ")
+            };
+            format!("{}: {what}", depth_in_words(d, a))
+        })
+        .collect();
+    format!(
+        "{} (each route area on the responses solved at its own depth)",
+        parts.join(" · ")
+    )
+}
+
+/// "0–17, 19" from condition numbers in increasing order.
+fn ranges(n: &[usize]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < n.len() {
+        let mut j = i;
+        while j + 1 < n.len() && n[j + 1] == n[j] + 1 {
+            j += 1;
+        }
+        out.push(if j > i {
+            format!("{}–{}", n[i], n[j])
+        } else {
+            n[i].to_string()
+        });
+        i = j + 1;
+    }
+    out.join(", ")
+}
+
 /// The headline table: what the assessment concludes.
 pub fn headline(s: &mut String, a: &Assessment) {
     let _ = writeln!(s, "## Headline\n");
@@ -56,6 +137,18 @@ pub fn headline(s: &mut String, a: &Assessment) {
             w.omega,
             1.0 / w.frequency_hz
         );
+    }
+    for d in &a.wet_at_file_depths {
+        if let Some(w) = d.wet.iter().find(|w| w.kind.is_two_node()) {
+            let _ = writeln!(
+                s,
+                "| wet 2-node frequency at {} (zero speed) | {:.4} Hz ({:.3} rad/s, period {:.2} s) |",
+                depth_in_words(d.water_depth, a),
+                w.frequency_hz,
+                w.omega,
+                1.0 / w.frequency_hz
+            );
+        }
     }
     match &a.route {
         Some(r) => route_headline(s, a, r),
@@ -223,13 +316,7 @@ pub fn assumptions(s: &mut String, a: &Assessment) {
         s,
         "| springing band | \\|ω_e\\| ≥ {SPRINGING_BAND_START} × the 2-node wet frequency; \"wave-frequency only\" drops it |"
     );
-    let depth = match a.ship.water.depth.metres() {
-        None => "deep water, every condition and area (`--water-depth` assesses the whole file at one finite depth; depths per condition and area are not supported yet)".to_string(),
-        Some(h) => format!(
-            "{h} m, every condition and area (`--water-depth`; h/T = {:.2})",
-            h / a.ship.hull.as_ref().map_or(f64::NAN, |hull| hull.draft)
-        ),
-    };
+    let depth = water_depths_in_words(a);
     let _ = writeln!(s, "| water depth | {depth} |");
     let _ = writeln!(
         s,
@@ -285,13 +372,14 @@ pub fn details(s: &mut String, a: &Assessment) {
     }
     let _ = writeln!(
         s,
-        "\n| area | fraction of time at sea | share of damage |\n|---|---|---|"
+        "\n| area | water depth | fraction of time at sea | share of damage |\n|---|---|---|---|"
     );
     for ar in &r.areas {
         let _ = writeln!(
             s,
-            "| {} | {:.3} | {:.1} % |",
+            "| {} | {} | {:.3} | {:.1} % |",
             ar.name,
+            depth_in_words(ar.water_depth, a),
             ar.fraction_of_time,
             100.0 * ar.damage_share
         );

@@ -6,7 +6,7 @@ use super::plots::{
     cut_beyond, informative_end, svg, Band, Marker, Panel, PlotError, Series, Style,
 };
 use super::Provenance;
-use crate::assessment::{Assessment, SPRINGING_BAND_START};
+use crate::assessment::{Assessment, ConditionResult, SPRINGING_BAND_START};
 use crate::response::refinement::PEAK_WINDOW;
 use crate::response::ConditionResponse;
 use crate::seas::spectrum::WaveSpectrum;
@@ -28,11 +28,28 @@ fn complex(v: &[Complex64]) -> Value {
     json!(v.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>())
 }
 
-fn condition_label(r: &ConditionResponse) -> String {
-    format!(
-        "{} kn, {}°",
-        r.condition.speed_knots, r.condition.heading_deg
-    )
+/// "14 kn, 150°", with ", h = 19 m" for a condition in finite depth.
+fn condition_label(c: &ConditionResult) -> String {
+    let r = &c.response;
+    match c.water_depth {
+        Some(h) => format!(
+            "{} kn, {}°, h = {h} m",
+            r.condition.speed_knots, r.condition.heading_deg
+        ),
+        None => format!(
+            "{} kn, {}°",
+            r.condition.speed_knots, r.condition.heading_deg
+        ),
+    }
+}
+
+/// The 2-node wet frequency (zero speed) at the depth of condition `c`,
+/// rad/s.
+fn two_node_wet(a: &Assessment, c: &ConditionResult) -> Option<f64> {
+    a.wet_at(c.water_depth)
+        .iter()
+        .find(|w| w.kind.is_two_node())
+        .map(|w| w.omega)
 }
 
 fn wavelength_ratio(omega: f64, water: &crate::water::Water, length: f64) -> f64 {
@@ -134,13 +151,15 @@ pub fn results_json(a: &Assessment) -> Value {
                 .collect();
             let we = r.omega_encounter();
             let accel = |x: f64| r.acceleration_at(modes, x);
+            let water = a.water_at(c.water_depth);
             json!({
                 "speed_knots": r.condition.speed_knots,
                 "heading_deg": r.condition.heading_deg,
+                "water_depth": c.water_depth,
                 "wave_grid": c.wave_grid,
                 "omega_wave": r.omega_wave(),
                 "omega_encounter": we,
-                "wavelength_over_length": r.omega_wave().iter().map(|w| wavelength_ratio(*w, &a.ship.water, a.ship.length_pp)).collect::<Vec<_>>(),
+                "wavelength_over_length": r.omega_wave().iter().map(|w| wavelength_ratio(*w, &water, a.ship.length_pp)).collect::<Vec<_>>(),
                 "encounter_floored": r.frequencies.iter().map(|f| f.encounter_floored).collect::<Vec<_>>(),
                 "refined_frequencies": r.refined,
                 "rao": {
@@ -213,13 +232,15 @@ fn amp(v: &[Complex64]) -> Vec<f64> {
 
 /// The RAO table of one condition as CSV.
 pub fn rao_csv(a: &Assessment, i: usize) -> String {
-    let r = &a.conditions[i].response;
+    let c = &a.conditions[i];
+    let r = &c.response;
     let modes = &a.modes;
-    let mut s = Provenance::of(&a.ship).header();
+    let water = a.water_at(c.water_depth);
+    let mut s = Provenance::of(&a.ship).in_water(&water).header();
     let _ = writeln!(
         s,
         "# condition {i}: {}; per unit wave amplitude; phases in degrees (exp(+i omega_e t)); bending moment hogging + (force summation / mode displacement)",
-        condition_label(r)
+        condition_label(c)
     );
     s.push_str("omega_wave_rad_s,omega_encounter_rad_s,wavelength_over_length,heave_m_per_m,heave_phase_deg,pitch_rad_per_m,pitch_phase_deg,two_node_per_m,two_node_phase_deg,bm_midship_Nm_per_m,bm_midship_phase_deg,bm_midship_mode_displacement_Nm_per_m,shear_midship_N_per_m\n");
     let heave = r.coordinate(modes.heave());
@@ -235,7 +256,7 @@ pub fn rao_csv(a: &Assessment, i: usize) -> String {
             "{:.6},{:.6},{:.6},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.2},{:.6e},{:.6e}",
             f.omega_wave,
             f.omega_encounter,
-            wavelength_ratio(f.omega_wave, &a.ship.water, a.ship.length_pp),
+            wavelength_ratio(f.omega_wave, &water, a.ship.length_pp),
             heave[k].norm(),
             deg(heave[k]),
             pitch[k].norm(),
@@ -281,6 +302,23 @@ fn wet_frequency_by_depth_plot(a: &Assessment) -> Result<String, PlotError> {
             points: finite,
             style: Style::Markers,
         });
+        let file: Vec<(f64, f64)> = a
+            .wet_at_file_depths
+            .iter()
+            .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
+            .collect();
+        if !file.is_empty() {
+            let depths: Vec<String> = a
+                .wet_at_file_depths
+                .iter()
+                .filter_map(|d| d.water_depth.map(|h| format!("{h} m")))
+                .collect();
+            series.push(Series {
+                label: format!("the file's depths ({}; the run's grid)", depths.join(", ")),
+                points: file,
+                style: Style::Markers,
+            });
+        }
     }
     svg(
         &[Panel {
@@ -396,9 +434,10 @@ fn sections_plot(a: &Assessment) -> Result<String, PlotError> {
     )
 }
 
-/// Markers at the wet 2- and 3-node frequencies (zero speed), rad/s.
-fn wet_markers(a: &Assessment) -> Vec<Marker> {
-    a.wet
+/// Markers at the wet 2- and 3-node frequencies (zero speed) at water
+/// depth `depth`, rad/s.
+fn wet_markers(a: &Assessment, depth: Option<f64>) -> Vec<Marker> {
+    a.wet_at(depth)
         .iter()
         .filter(|w| w.kind.is_flexible())
         .take(2)
@@ -410,7 +449,8 @@ fn wet_markers(a: &Assessment) -> Vec<Marker> {
 }
 
 fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
-    let r = &a.conditions[i].response;
+    let c = &a.conditions[i];
+    let r = &c.response;
     let we = r.omega_encounter();
     // Against ω_e where it grows with ω₀ (head and beam seas); against ω₀
     // where the encounter frequency folds (following and quartering seas
@@ -418,7 +458,7 @@ fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     let folds = we.windows(2).any(|w| w[1] <= w[0]);
     let x: Vec<f64> = if folds { r.omega_wave() } else { we.clone() };
     let pts = |v: Vec<f64>| -> Vec<(f64, f64)> { x.iter().copied().zip(v).collect() };
-    let label = condition_label(r);
+    let label = condition_label(c);
     let x_label = if folds {
         "wave frequency ω₀ (rad/s); the encounter frequency folds"
     } else {
@@ -427,14 +467,14 @@ fn rao_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     // The axis ends where every response has fallen below 1 % of its
     // peak, beyond the springing resonance (the default grid runs on to
     // the spectra's far tails).
-    let wet2 = a
-        .wet
-        .iter()
-        .find(|w| w.kind.is_two_node())
-        .map_or(0.0, |w| w.omega);
+    let wet2 = two_node_wet(a, c).unwrap_or(0.0);
     let resonance = if folds { 0.0 } else { 1.3 * wet2 };
     // Against ω_e the wet 2- and 3-node frequencies are marked.
-    let markers: Vec<Marker> = if folds { Vec::new() } else { wet_markers(a) };
+    let markers: Vec<Marker> = if folds {
+        Vec::new()
+    } else {
+        wet_markers(a, c.water_depth)
+    };
     let panel = |title: &str, y: &str, series: Vec<Series>| {
         let end = informative_end(&series, 0.01).map_or(f64::INFINITY, |e| 1.1 * e.max(resonance));
         Panel {
@@ -503,7 +543,7 @@ fn hull_moment_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
         &[Panel {
             title: format!(
                 "RMS vertical bending moment along the hull, {}",
-                condition_label(&c.response)
+                condition_label(c)
             ),
             x_label: "x from AP (m)".into(),
             y_label: "RMS bending moment (MN m)".into(),
@@ -563,7 +603,7 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     let w = r.omega_wave();
     let we = r.omega_encounter();
     let bm = midship_moment(a, r);
-    let wet2 = a.wet.iter().find(|w| w.kind.is_two_node()).map(|w| w.omega);
+    let wet2 = two_node_wet(a, c);
     let mut waves = Vec::new();
     let mut responses = Vec::new();
     for sea in &a.ship.sea_states {
@@ -599,7 +639,7 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
     let response_end =
         informative_end(&responses, 1e-4).map_or(top, |e| (1.1 * e).max(1.3 * wet2.unwrap_or(0.0)));
     let responses = cut_beyond(responses, response_end);
-    let markers = wet_markers(a);
+    let markers = wet_markers(a, c.water_depth);
     svg(
         &[
             Panel {
@@ -612,7 +652,7 @@ fn spectra_plot(a: &Assessment, i: usize) -> Result<String, PlotError> {
             Panel {
                 title: format!(
                     "Midship bending moment spectra (long-crested), {}",
-                    condition_label(r)
+                    condition_label(c)
                 ),
                 x_label: "encounter frequency |ω_e| (rad/s)".into(),
                 y_label: "S_M ((MN m)² s/rad), log scale".into(),
@@ -812,32 +852,46 @@ fn wet_frequencies_by_depth(s: &mut String, a: &Assessment) {
     );
     let _ = writeln!(
         s,
-        "| h/T | h (m) | 2-node wet (Hz) | change from deep water |\n|---|---|---|---|"
+        "| h/T | h (m) | 2-node wet (Hz) | change from deep water | sections |\n|---|---|---|---|---|"
     );
     let deep = study
         .iter()
         .find(|d| d.water_depth.is_none())
         .and_then(|d| d.wet.iter().find(|w| w.kind.is_flexible()))
         .map(|w| w.frequency_hz);
-    for d in study {
-        let hz = |kind: usize| {
-            d.wet
+    // The study's depths and the file's own (on the run's grid), shallow
+    // to deep.
+    let mut rows: Vec<(&crate::assessment::depth_study::DepthWetModes, &str)> = study
+        .iter()
+        .map(|d| (d, "study"))
+        .chain(
+            a.wet_at_file_depths
                 .iter()
-                .filter(|w| w.kind.is_flexible())
-                .nth(kind)
-                .map_or("—".to_string(), |w| format!("{:.4}", w.frequency_hz))
+                .map(|d| (d, "the run's grid (a depth of the file)")),
+        )
+        .collect();
+    rows.sort_by(|x, y| {
+        let r = |d: &crate::assessment::depth_study::DepthWetModes| {
+            d.depth_over_draft.unwrap_or(f64::INFINITY)
         };
-        let change = match (deep, d.wet.iter().find(|w| w.kind.is_flexible())) {
+        r(x.0).total_cmp(&r(y.0))
+    });
+    for (d, grid) in rows {
+        let two = d.wet.iter().find(|w| w.kind.is_flexible());
+        let change = match (deep, two) {
             (Some(deep), Some(w)) => format!("{:+.1} %", 100.0 * (w.frequency_hz / deep - 1.0)),
             _ => "—".to_string(),
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {change} |",
+            "| {} | {} | {} | {change} | {grid} |",
             d.depth_over_draft
-                .map_or("∞ (deep)".to_string(), |r| format!("{r}")),
+                .map_or("∞ (deep)".to_string(), |r| format!(
+                    "{}",
+                    (r * 1000.0).round() / 1000.0
+                )),
             d.water_depth.map_or("—".to_string(), |h| format!("{h:.2}")),
-            hz(0),
+            two.map_or("—".to_string(), |w| format!("{:.4}", w.frequency_hz)),
         );
     }
     let _ = writeln!(
@@ -864,7 +918,8 @@ fn wet_modes_json(
 }
 
 /// `wet_modes_by_depth` of results.json: the run's own depth (the wet modes
-/// as in `wet_modes`), then every depth of the study (rigid and 2-node).
+/// as in `wet_modes`), the other depths of the file's conditions and areas
+/// (every wet mode), then every depth of the study (rigid and 2-node).
 fn wet_modes_by_depth(a: &Assessment) -> Value {
     let entry = |w: &[crate::response::wet::WetMode]| wet_modes_json(&a.modes, w);
     let draft = a.ship.hull.as_ref().map(|h| h.draft);
@@ -875,6 +930,14 @@ fn wet_modes_by_depth(a: &Assessment) -> Value {
         "sections": "the run's section grid",
         "modes": entry(&a.wet),
     })];
+    for d in &a.wet_at_file_depths {
+        list.push(json!({
+            "water_depth": d.water_depth,
+            "depth_over_draft": d.depth_over_draft,
+            "sections": "the run's section grid at this depth (a depth of the file's conditions or areas)",
+            "modes": entry(&d.wet),
+        }));
+    }
     for d in a.wet_by_depth.iter().flatten() {
         list.push(json!({
             "water_depth": d.water_depth,
@@ -892,14 +955,14 @@ fn peak_responses(s: &mut String, a: &Assessment) {
     let _ = writeln!(s, "## Peak 2-node response per condition\n");
     let _ = writeln!(s, "Largest 2-node coordinate amplitude ξ₂ (m per m wave amplitude; ψ₂ = 1 at the bow) near the springing resonance (encounter frequency within ±20 % of the 2-node wet frequency) and over all frequencies (usually the quasi-static wave-frequency response). \"not reached\": no wave frequency of the grid meets the resonance in that condition (e.g. following seas at speed).\n");
     let _ = writeln!(s, "| # | condition | resonant peak ξ₂ (m/m) | at ω_e (rad/s) | at ω₀ (rad/s) | λ/L | overall peak ξ₂ (m/m) | at ω_e (rad/s) | wave grid ω₀ (rad/s) | frequencies (refined) | outputs |\n|---|---|---|---|---|---|---|---|---|---|---|");
-    let wet2 = a.wet.iter().find(|w| w.kind.is_two_node()).map(|w| w.omega);
     for (i, c) in a.conditions.iter().enumerate() {
         let r = &c.response;
+        let wet2 = two_node_wet(a, c);
         let resonant = match wet2.and_then(|w| two_node_peak(r, &a.modes, Some(w))) {
             Some((pk, we, w0)) => format!(
                 "{} | {we:.4} | {w0:.4} | {:.3}",
                 sci(pk),
-                wavelength_ratio(w0, &ship.water, ship.length_pp)
+                wavelength_ratio(w0, &a.water_at(c.water_depth), ship.length_pp)
             ),
             None => "not reached | — | — | —".to_string(),
         };
@@ -914,7 +977,7 @@ fn peak_responses(s: &mut String, a: &Assessment) {
         let _ = writeln!(
             s,
             "| {i} | {} | {resonant} | {} | {:.4} | {:.3} … {:.3} | {} ({}) | {links} |",
-            condition_label(r),
+            condition_label(c),
             sci(gk),
             gwe,
             c.wave_grid.min,
@@ -938,7 +1001,7 @@ fn irregular_seas(s: &mut String, a: &Assessment) {
                 let _ = writeln!(
                     s,
                     "| {i} | {} | {} | {:.2} | {:.2} | {:.2} | {:.3} | {:.1} % | {:.3} | {:.3} |",
-                    condition_label(&c.response),
+                    condition_label(c),
                     ss.name,
                     m.rms / 1e6,
                     m.expected_maximum / 1e6,
@@ -959,7 +1022,7 @@ fn irregular_seas(s: &mut String, a: &Assessment) {
                         let _ = writeln!(
                             s,
                             "| {i} | {} | {} | {} (x = {:.1} m) | {:.2} | {} | {} | {:.1} % |",
-                            condition_label(&c.response),
+                            condition_label(c),
                             ss.name,
                             f.name,
                             f.x,
@@ -982,7 +1045,7 @@ fn rao_plots(s: &mut String, a: &Assessment) {
         let _ = writeln!(
             s,
             "### Condition {i}: {}\n\n![RAOs, condition {i}](rao_{i}.svg)\n",
-            condition_label(&c.response)
+            condition_label(c)
         );
     }
 }
@@ -1010,12 +1073,14 @@ fn run_record(s: &mut String, a: &Assessment) {
 /// Bending moment and shear at every cut and frequency of condition `i`,
 /// by both routes (amplitude and phase), as CSV (`--all-stations`).
 pub fn loads_csv(a: &Assessment, i: usize) -> String {
-    let r = &a.conditions[i].response;
-    let mut s = Provenance::of(&a.ship).header();
+    let c = &a.conditions[i];
+    let r = &c.response;
+    let water = a.water_at(c.water_depth);
+    let mut s = Provenance::of(&a.ship).in_water(&water).header();
     let _ = writeln!(
         s,
         "# condition {i}: {}; per unit wave amplitude; M hogging +, N m; Q (forward part pushes aft part up +), N; phases in degrees; fs = force summation (default), md = mode displacement",
-        condition_label(r)
+        condition_label(c)
     );
     s.push_str("omega_wave_rad_s,omega_encounter_rad_s,x_m,M_fs,M_fs_phase_deg,M_md,M_md_phase_deg,Q_fs,Q_fs_phase_deg,Q_md,Q_md_phase_deg\n");
     for f in &r.frequencies {

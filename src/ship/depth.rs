@@ -10,7 +10,8 @@
 //! engine refuses; below [`WARNING_CLEARANCE`] it warns that the theory's
 //! validity is stretched.
 
-use super::Ship;
+use super::file::{AreaTable, ConditionTable};
+use super::{Area, Condition, Hull, Ship};
 use crate::error::{FieldError, InputError};
 use crate::water::Depth;
 
@@ -80,14 +81,7 @@ impl Ship {
             self.water = self.water.with_depth(Depth::Infinite);
             return Ok(self);
         };
-        // The draft, or the deepest contour point if a station reaches below.
-        let hull = self.hull_or_error()?;
-        let deepest = hull
-            .stations
-            .iter()
-            .flat_map(|s| s.contour.iter().map(|p| -p[1]))
-            .fold(hull.draft, f64::max);
-        let draft = deepest;
+        let draft = keel_depth(self.hull_or_error()?);
         match check_water_depth(field, h, draft) {
             Ok(warning) => {
                 self.warnings.extend(warning);
@@ -99,5 +93,74 @@ impl Ship {
                 errors: vec![e],
             }),
         }
+    }
+}
+
+/// The depth of the hull's deepest point below the waterline, m: the
+/// draft, or deeper where a station's contour reaches below it.
+pub fn keel_depth(hull: &Hull) -> f64 {
+    hull.stations
+        .iter()
+        .flat_map(|s| s.contour.iter().map(|p| -p[1]))
+        .fold(hull.draft, f64::max)
+}
+
+/// The checks of every `water_depth` of a file's conditions and areas
+/// against its validated hull ([`check_water_depth`]): the errors and the
+/// warnings, each naming its field (`condition[i].water_depth`,
+/// `area[i].water_depth`).
+pub(super) fn check_file_depths(
+    hull: &Hull,
+    conditions: &[ConditionTable],
+    areas: &[AreaTable],
+) -> (Vec<FieldError>, Vec<FieldError>) {
+    let (mut errors, mut warnings) = (Vec::new(), Vec::new());
+    let keel = keel_depth(hull);
+    let conditions = conditions
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| Some((format!("condition[{i}].water_depth"), c.water_depth?)));
+    let areas = areas
+        .iter()
+        .enumerate()
+        .filter_map(|(i, a)| Some((format!("area[{i}].water_depth"), a.water_depth?)));
+    for (field, h) in conditions.chain(areas) {
+        match check_water_depth(&field, h, keel) {
+            Ok(w) => warnings.extend(w),
+            Err(e) => errors.push(e),
+        }
+    }
+    (errors, warnings)
+}
+
+impl Ship {
+    /// The water depth of condition `c`, m (None: deep water): its own,
+    /// else the run's ([`Ship::water`], `--water-depth`).
+    pub fn depth_of(&self, c: &Condition) -> Option<f64> {
+        c.water_depth.or(self.water.depth.metres())
+    }
+
+    /// The water depth of route area `a`, m (None: deep water): its own,
+    /// else the run's.
+    pub fn depth_of_area(&self, a: &Area) -> Option<f64> {
+        a.water_depth.or(self.water.depth.metres())
+    }
+
+    /// Every water depth the run solves, m (None: deep water), each once:
+    /// the run's own first (its wet modes are the run's), then those of the
+    /// conditions and of the route's areas in the file's order.
+    pub fn depths(&self) -> Vec<Option<f64>> {
+        let mut depths = vec![self.water.depth.metres()];
+        let own = self.conditions.iter().map(|c| self.depth_of(c));
+        let areas = self
+            .route
+            .iter()
+            .flat_map(|r| r.areas.iter().map(|a| self.depth_of_area(a)));
+        for d in own.chain(areas) {
+            if !depths.contains(&d) {
+                depths.push(d);
+            }
+        }
+        depths
     }
 }

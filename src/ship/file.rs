@@ -57,7 +57,7 @@ pub struct AreaTable {
     pub gamma: Option<f64>,
     /// s of cos^{2s} spreading (default 0, long-crested).
     pub spreading_exponent: Option<f64>,
-    /// Reserved for finite water depth, m (refused until it is supported).
+    /// Water depth h of the area, m (absent: the run's water).
     pub water_depth: Option<f64>,
 }
 
@@ -164,7 +164,7 @@ pub struct ConditionTable {
     pub speed_knots: f64,
     /// Wave heading β, degrees (180 head seas).
     pub heading_deg: f64,
-    /// Reserved: refused (depths per condition are not supported yet).
+    /// Water depth h of the condition, m (absent: the run's water).
     pub water_depth: Option<f64>,
 }
 

@@ -85,6 +85,9 @@ pub struct Condition {
     pub speed_knots: f64,
     /// Heading as given, degrees.
     pub heading_deg: f64,
+    /// Water depth h as given, m; None: the run's water (deep unless
+    /// `--water-depth` says otherwise, [`Ship::depth_of`]).
+    pub water_depth: Option<f64>,
 }
 
 impl Condition {
@@ -95,6 +98,16 @@ impl Condition {
             heading: heading_deg.to_radians(),
             speed_knots,
             heading_deg,
+            water_depth: None,
+        }
+    }
+
+    /// The same speed and heading in water of depth `water_depth` (m; None:
+    /// the run's water).
+    pub fn at_depth(self, water_depth: Option<f64>) -> Condition {
+        Condition {
+            water_depth,
+            ..self
         }
     }
 }

@@ -42,6 +42,9 @@ pub struct Area {
     pub tp: Vec<f64>,
     /// The classes of non-zero probability, with their row and column.
     pub cells: Vec<(usize, usize, Cell)>,
+    /// Water depth h, m, as given; None: the run's water
+    /// ([`crate::ship::Ship::depth_of_area`]).
+    pub water_depth: Option<f64>,
 }
 
 /// One entry of the operating profile.
@@ -270,20 +273,15 @@ fn area(i: usize, a: &AreaTable, errors: &mut Vec<FieldError>) -> Option<Area> {
         hs: a.hs.clone(),
         tp: a.tp.clone(),
         cells,
+        water_depth: a.water_depth,
     })
 }
 
-/// The name, depth, time fraction and class centres of an area.
+/// The name, time fraction and class centres of an area (its depth is
+/// checked against the hull, `ship::depth::check_file_depths`).
 fn area_classes(a: &AreaTable, p: &mut AreaProblems) {
     if a.name.trim().is_empty() {
         p.push("name", "\"\"".into(), "a non-empty name".into());
-    }
-    if let Some(d) = a.water_depth {
-        p.push(
-            "water_depth",
-            d.to_string(),
-            "no water depth: depths per area are not supported yet; remove the field and assess the whole file at one depth with `springing run FILE --water-depth H` (docs/theory.md §4.13)".into(),
-        );
     }
     if !(a.fraction_of_time.is_finite() && (0.0..=1.0).contains(&a.fraction_of_time)) {
         p.push(
@@ -386,17 +384,36 @@ fn occurrences<'t>(a: &'t AreaTable, p: &mut AreaProblems) -> Option<(&'t Vec<Ve
             "occurrences with a finite sum".into(),
         );
     }
-    // A sea steeper than the breaking limit H/λ = 1/7 (λ_p = g T_p²/2π)
-    // is a mistake in the table (units, or rows and columns swapped).
+    // A sea steeper than the breaking limit is a mistake in the table
+    // (units, or rows and columns swapped): H/λ = 1/7 in deep water
+    // (λ_p = g T_p²/2π), Miche's tanh(k h)/7 in an area of depth h (λ_p
+    // from ω² = g k tanh kh, shorter).
     for (r, row) in table.iter().enumerate() {
         for (c, &v) in row.iter().enumerate() {
             let (hs, tp) = (a.hs[r], a.tp[c]);
-            let steepness = hs / (DEEP_WATER_WAVELENGTH_PER_PERIOD_SQUARED * tp * tp);
-            if v > 0.0 && steepness > MAX_STEEPNESS {
+            let (steepness, limit) = match a.water_depth.filter(|h| h.is_finite() && *h > 0.0) {
+                None => (
+                    hs / (DEEP_WATER_WAVELENGTH_PER_PERIOD_SQUARED * tp * tp),
+                    MAX_STEEPNESS,
+                ),
+                Some(h) => {
+                    let k =
+                        crate::water::dispersion::wave_number(std::f64::consts::TAU / tp, 9.81, h);
+                    (
+                        hs * k / std::f64::consts::TAU,
+                        MAX_STEEPNESS * (k * h).tanh(),
+                    )
+                }
+            };
+            if v > 0.0 && steepness > limit {
+                let expected = match a.water_depth {
+                    None => "seas below the breaking steepness Hs/λp = 1/7 (λp = g Tp²/2π); rows are hs classes, columns tp classes".to_string(),
+                    Some(h) => format!("seas below the breaking steepness Hs/λp = tanh(kh)/7 = {limit:.3} at the area's depth {h} m (Miche; λp from ω² = g k tanh kh); rows are hs classes, columns tp classes"),
+                };
                 p.push(
                     name,
                     format!("Hs {hs} m with Tp {tp} s (Hs/λp = {steepness:.3})"),
-                    "seas below the breaking steepness Hs/λp = 1/7 (λp = g Tp²/2π); rows are hs classes, columns tp classes".into(),
+                    expected,
                 );
                 return None;
             }

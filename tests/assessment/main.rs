@@ -2,6 +2,7 @@
 //! grids that follow the physics, the resource estimate and the route.
 
 mod depth;
+mod depths;
 mod grid;
 mod resources;
 mod route;

@@ -17,7 +17,7 @@ fn thousand_footer() -> Ship {
 #[test]
 fn a_huge_grid_stops_before_computing() {
     let mut ship = thousand_footer();
-    let small = Estimate::of(&ship, 18);
+    let small = Estimate::of(&ship, 30);
     assert!(
         small.memory_bytes < 0.5e9 && small.output_bytes < 0.1e9,
         "{small:?}"
@@ -36,7 +36,8 @@ fn a_huge_grid_stops_before_computing() {
                 text.contains("GB of memory") && text.contains("--max-memory-gb"),
                 "{text}"
             );
-            assert!(text.contains("18 wave directions"), "{text}");
+            // 18 in deep water and the route's 12 again at Lake Erie's depth.
+            assert!(text.contains("30 wave directions"), "{text}");
         }
         Err(e) => panic!("wrong error: {e}"),
         Ok(_) => panic!("accepted a 100 000-frequency run"),

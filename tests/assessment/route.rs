@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// The shipped box barge (100 × 10 × 2.5 m) with fatigue data, the
 /// conditions and sea states given in `extra` and stiffness × `stiffen`.
-fn barge(extra: &str, stiffen: f64) -> Ship {
+pub fn barge(extra: &str, stiffen: f64) -> Ship {
     let text = format!(
         r#"
 [ship]
@@ -58,7 +58,7 @@ m_after_knee = 5.0
     Ship::from_toml(&text, Path::new("route-barge.toml")).expect("valid file")
 }
 
-fn sea_state(hs: f64, tp: f64) -> String {
+pub fn sea_state(hs: f64, tp: f64) -> String {
     format!(
         "[[sea_state]]\nname = \"Hs {hs} Tp {tp}\"\nspectrum = \"jonswap\"\nsignificant_height = {hs}\npeak_period = {tp}\nduration_hours = 1.0\n"
     )

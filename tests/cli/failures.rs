@@ -57,7 +57,7 @@ fn a_run_that_cannot_finish_stops_before_computing() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
         err.contains("error: the run would need about")
-            && err.contains("GB of memory (18 wave directions × ≈ 100240 wave frequencies), above the limit of 2 GB")
+            && err.contains("GB of memory (30 wave directions × ≈ 100240 wave frequencies), above the limit of 2 GB")
             && err.contains("raise the limit with --max-memory-gb"),
         "{err}"
     );

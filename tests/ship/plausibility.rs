@@ -204,3 +204,25 @@ fn a_two_node_frequency_far_from_kumai_is_reported() {
         w[0]
     );
 }
+
+/// A condition's or an area's `water_depth` leaving a keel clearance below
+/// 20 % of the draft is accepted with a warning on the theory's validity
+/// that names the field (docs/theory.md §4.13); the clearance is measured
+/// from the hull's deepest point. 2.8 m under a 2.5 m draft: 12 %.
+#[test]
+fn a_shallow_keel_clearance_is_a_warning() {
+    let text = format!(
+        "{}\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\nwater_depth = 2.8\n\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\nwater_depth = 5.0\n",
+        barge(&[])
+    );
+    let w = warnings(&text);
+    let shallow: Vec<&String> = w.iter().filter(|m| m.contains("water_depth")).collect();
+    assert_eq!(shallow.len(), 1, "{w:?}");
+    assert!(
+        shallow[0].contains("condition[0].water_depth")
+            && shallow[0].contains("keel clearance above 20 %")
+            && shallow[0].contains("it is 12.0 %"),
+        "{}",
+        shallow[0]
+    );
+}

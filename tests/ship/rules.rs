@@ -206,7 +206,8 @@ const CASES: &[Case] = &[
     case(B, "heading_deg = 180.0", "heading_deg = 400.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
     case(B, "heading_deg = 180.0", "heading_deg = -90.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
     case(B, "heading_deg = 180.0", "heading_deg = 360.0", "condition[0].heading_deg", "a heading in degrees from 0 (following seas) to below 360"),
-    case(B, "heading_deg = 180.0", "heading_deg = 180.0\nwater_depth = 19.0", "condition[0].water_depth", "no water depth: depths per condition are not supported yet"),
+    case(B, "heading_deg = 180.0", "heading_deg = 180.0\nwater_depth = -19.0", "condition[0].water_depth", "a water depth in metres (positive; omit it for deep water)"),
+    case(B, "heading_deg = 180.0", "heading_deg = 180.0\nwater_depth = 2.0", "condition[0].water_depth", "a depth greater than the draft 2.5 m: no water under the keel at 2 m"),
     // [hull], parametric
     case(B, "draft = 2.5", "draft = 0.0", "hull.draft", "a positive finite draft in m"),
     case(B, "beam = 10.0", "beam = -10.0", "hull.beam", "a positive finite beam in m"),
@@ -255,12 +256,14 @@ const CASES: &[Case] = &[
     case(B, "name = \"quarter\"", "name = \"\"", "fatigue.location[0].name", "a non-empty name"),
     // [[area]], [[operating]] and the route's fatigue fields
     case(R, "name = \"lake\"", "name = \" \"", "area[0].name", "a non-empty name"),
-    case(R, "spreading_exponent = 1\n", "spreading_exponent = 1\nwater_depth = 20.0\n", "area[0].water_depth", "no water depth: depths per area are not supported yet"),
+    case(R, "spreading_exponent = 1\n", "spreading_exponent = 1\nwater_depth = 2.55\n", "area[0].water_depth", "a keel clearance of at least 5 % of the draft 2.5 m (it is 2.0 %"),
     case(R, "fraction_of_time = 1.0", "fraction_of_time = 1.5", "area[0].fraction_of_time", "a fraction of the time at sea from 0 to 1"),
     case(R, "fraction_of_time = 1.0", "fraction_of_time = 0.5", "area[].fraction_of_time", "fractions of the time at sea summing to 1"),
     case(R, "hs = [1.0, 2.0]", "hs = [2.0, 1.0]", "area[0].hs", "H_s class centres in m, increasing"),
     case(R, "tp = [5.0, 7.0]", "tp = [0.1, 7.0]", "area[0].tp", "T_p class centres in s, increasing"),
     case(R, "tp = [5.0, 7.0]", "tp = [0.6, 7.0]", "area[0].probability", "seas below the breaking steepness"),
+    // 3 m at Tp 5 s: Hs/λp = 0.077 in deep water, 0.120 at h = 3 m (kh = 0.756), above tanh(kh)/7 = 0.091.
+    case(R, "hs = [1.0, 2.0]", "hs = [1.0, 3.0]\nwater_depth = 3.0", "area[0].probability", "seas below the breaking steepness Hs/λp = tanh(kh)/7 = 0.091 at the area's depth 3 m"),
     case(R, "probability = [[0.4, 0.3], [0.2, 0.1]]", "counts = [[1e308, 1e308], [1e308, 1e308]]", "area[0].counts", "occurrences with a finite sum"),
     case(R, "probability = [[0.4, 0.3], [0.2, 0.1]]", "probability = [[0.4, 0.3], [0.2, 0.1]]\ncounts = [[1.0, 1.0], [1.0, 1.0]]", "area[0].counts", "either probability or counts, not both"),
     case(R, "probability = [[0.4, 0.3], [0.2, 0.1]]\n", "", "area[0].probability", "an occurrence table"),
@@ -363,6 +366,7 @@ fn every_expectation_in_the_validator_has_a_case() {
         include_str!("../../src/ship/frequencies.rs"),
         include_str!("../../src/ship/plausibility.rs"),
         include_str!("../../src/ship/route.rs"),
+        include_str!("../../src/ship/depth.rs"),
     ];
     // Expectations start with one of these words (the validator's style:
     // "a positive length in m", "at least two stations", ...).
@@ -390,6 +394,9 @@ fn every_expectation_in_the_validator_has_a_case() {
     let exempt = [
         "a [hull] table (see docs/ship-format.md)",
         "a number of flexible modes from 1 to {MAX_FLEXIBLE_MODES}",
+        // A warning, tested in tests/ship/plausibility.rs
+        // (`a_shallow_keel_clearance_is_a_warning`).
+        "a keel clearance above {:.0} % of the draft for the linear theory to be reliable (it is {:.1} % of {draft} m: squat and viscous effects under the keel are not modelled)",
         // A warning, tested in tests/ship/plausibility.rs.
         "a negative speed is astern running (the ship moves stern first, toward −x), as docs/ship-format.md documents; the results are for that",
     ];

@@ -118,13 +118,6 @@ pub(super) fn conditions(
             c.heading_deg,
             &mut p.0,
         );
-        if let Some(d) = c.water_depth {
-            p.push(
-                format!("condition[{i}].water_depth"),
-                d,
-                "no water depth: depths per condition are not supported yet; remove the field and assess the whole file at one depth with `springing run FILE --water-depth H` (docs/theory.md §4.13)",
-            );
-        }
         if !has_hull {
             p.push(
                 format!("condition[{i}]"),
@@ -132,7 +125,9 @@ pub(super) fn conditions(
                 "a [hull] table: conditions need the hull geometry",
             );
         }
-        conditions.extend(condition);
+        // The depth is checked against the hull with the route's
+        // (ship::depth::check_file_depths).
+        conditions.extend(condition.map(|k| k.at_depth(c.water_depth)));
     }
     conditions
 }

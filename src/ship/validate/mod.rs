@@ -174,6 +174,15 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         raw.hull.is_some(),
         &mut p.0,
     );
+    // The depths of the conditions and areas against the hull.
+    let depth_warnings = match &hull {
+        Some(h) => {
+            let (errors, warnings) = super::depth::check_file_depths(h, &raw.condition, &raw.area);
+            p.0.extend(errors);
+            warnings
+        }
+        None => Vec::new(),
+    };
     if !p.0.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
@@ -203,7 +212,8 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         route,
         warnings: Vec::new(),
     };
-    let (errors, warnings) = super::plausibility::check(&ship);
+    let (errors, mut warnings) = super::plausibility::check(&ship);
+    warnings.extend(depth_warnings);
     if !errors.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
