@@ -86,11 +86,18 @@ pub fn summary(ship: &Ship) -> String {
             crate::ship::STEEL_YOUNGS_MODULUS
         );
     }
+    let depth = |d: Option<f64>| match d {
+        Some(h) => format!(", water depth {h} m"),
+        None => String::new(),
+    };
     for (i, c) in ship.conditions.iter().enumerate() {
         let _ = writeln!(
             out,
-            "condition[{i}]         {} kn ({:.3} m/s), heading {} deg",
-            c.speed_knots, c.speed, c.heading_deg
+            "condition[{i}]         {} kn ({:.3} m/s), heading {} deg{}",
+            c.speed_knots,
+            c.speed,
+            c.heading_deg,
+            depth(c.water_depth)
         );
     }
     if let Some(r) = &ship.route {
@@ -102,11 +109,12 @@ pub fn summary(ship: &Ship) -> String {
                 .sum();
             let _ = writeln!(
                 out,
-                "area[{i}]              {}: {:.3} of the time at sea, {} of {} Hs-Tp classes occupied, mean Hs {mean_hs:.2} m",
+                "area[{i}]              {}: {:.3} of the time at sea, {} of {} Hs-Tp classes occupied, mean Hs {mean_hs:.2} m{}",
                 a.name,
                 a.fraction_of_time,
                 a.cells.len(),
-                a.hs.len() * a.tp.len()
+                a.hs.len() * a.tp.len(),
+                depth(a.water_depth)
             );
         }
         let _ = writeln!(
@@ -119,6 +127,20 @@ pub fn summary(ship: &Ship) -> String {
             r.design_life_years,
             r.probability_per_cycle
         );
+    }
+    let depths: Vec<String> = ship
+        .depths()
+        .iter()
+        .map(|d| d.map_or("deep".to_string(), |h| format!("{h} m")))
+        .collect();
+    if depths.len() > 1 {
+        let _ = writeln!(
+            out,
+            "water depths         {} (`springing run` solves each on its own)",
+            depths.join(", ")
+        );
+    } else {
+        let _ = writeln!(out, "water depth          {}", depths[0]);
     }
     for w in &ship.warnings {
         let _ = writeln!(out, "warning: {w}");

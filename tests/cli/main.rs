@@ -883,3 +883,60 @@ fn water_depth_is_stated_in_every_output() {
         "{text}"
     );
 }
+
+/// A file with a condition of its own depth: `run` states each condition's
+/// depth in results.json, in its label and in its CSV's `# Water:` line,
+/// lists the wet modes at both depths, and `check` lists the depths.
+#[test]
+fn a_condition_with_its_own_depth_is_stated_as_such() {
+    let text = std::fs::read_to_string(ship_path("box-barge.toml")).expect("read");
+    let text = format!(
+        "{text}\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\n\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\nwater_depth = 5.0\n"
+    );
+    let path = write_temp("two-depths.toml", &text);
+    let out = std::env::temp_dir().join(format!("springing-two-depths-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = springing(&[
+        "run",
+        &path.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("json"))
+            .expect("parses");
+    assert_eq!(json["water_depth"], serde_json::Value::Null);
+    assert_eq!(
+        json["conditions"][0]["water_depth"],
+        serde_json::Value::Null
+    );
+    assert_eq!(json["conditions"][1]["water_depth"], 5.0);
+    let depths: Vec<&serde_json::Value> = json["wet_modes_by_depth"]
+        .as_array()
+        .expect("list")
+        .iter()
+        .map(|d| &d["water_depth"])
+        .take(2)
+        .collect();
+    assert_eq!(depths, [&serde_json::Value::Null, &serde_json::json!(5.0)]);
+    let csv = std::fs::read_to_string(out.join("rao_1.csv")).expect("csv");
+    assert!(
+        csv.contains("# Water: density 1000 kg/m3, gravity 9.81 m/s2, water depth 5 m\n")
+            && csv.contains("# condition 1: 0 kn, 180°, h = 5 m;"),
+        "{csv}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.md")).expect("summary");
+    assert!(
+        summary.contains("| water depth | deep: conditions 0 · 5 m (h/T = 2.00): conditions 1 "),
+        "{summary}"
+    );
+    let check = springing(&["check", &path.display().to_string()]);
+    let listing = String::from_utf8_lossy(&check.stdout);
+    assert!(
+        listing.contains("heading 180 deg, water depth 5 m")
+            && listing.contains("water depths         deep, 5 m"),
+        "{listing}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
