@@ -17,6 +17,7 @@
 //! `[[condition]]` in the file's order first, then the route's operating
 //! conditions of each group, group by group.
 
+use super::grid;
 use super::plan::{self, Plan};
 use crate::ship::{Condition, Route, Ship};
 use crate::water::Depth;
@@ -59,9 +60,50 @@ pub fn ship_in(ship: &Ship, depth: Option<f64>) -> Ship {
 }
 
 /// The depth groups of `ship`, the run's own depth first; every reported
-/// condition carries its group's depth in `water_depth`.
+/// condition carries its group's depth in `water_depth`. Every group's plan
+/// spans the whole file's spectral band (computed once: the spectra do not
+/// depend on the depth), with the wavelength limits in its own water.
 pub fn depth_groups(ship: &Ship) -> Vec<DepthGroup> {
+    let spectral = match &ship.analysis.frequencies {
+        Some(_) => None,
+        None => grid::spectral_band(&ship.spectra()),
+    };
     let depths = ship.depths();
+    let mut groups: Vec<DepthGroup> = split(ship, &depths)
+        .into_iter()
+        .map(|(at, conditions, reported, areas)| {
+            let water_depth = at.water.depth.metres();
+            let plan = Plan::in_spectral_band(&at, conditions, spectral);
+            DepthGroup {
+                water_depth,
+                ship: at,
+                plan,
+                numbers: vec![0; reported],
+                areas,
+            }
+        })
+        .collect();
+    number(ship, &depths, &mut groups);
+    for g in &mut groups {
+        g.plan.numbers = g.numbers.clone();
+    }
+    groups
+}
+
+/// Every wave direction the depth groups of `ship` solve (what the
+/// resource estimate counts), without planning their frequencies.
+pub fn direction_count(ship: &Ship) -> usize {
+    split(ship, &ship.depths())
+        .iter()
+        .filter(|(_, _, reported, _)| *reported > 0)
+        .map(|(at, conditions, _, _)| plan::directions_of(at, conditions).len())
+        .sum()
+}
+
+/// Per depth of `depths`: the ship in that water with its conditions and
+/// route areas, the conditions to plan (0 kn in head seas if none), how
+/// many of them are reported, and the indices of its route areas.
+fn split(ship: &Ship, depths: &[Option<f64>]) -> Vec<(Ship, Vec<Condition>, usize, Vec<usize>)> {
     let route_areas = |d: Option<f64>| -> Vec<usize> {
         ship.route.as_ref().map_or(Vec::new(), |r| {
             (0..r.areas.len())
@@ -69,7 +111,7 @@ pub fn depth_groups(ship: &Ship) -> Vec<DepthGroup> {
                 .collect()
         })
     };
-    let mut groups: Vec<DepthGroup> = depths
+    depths
         .iter()
         .map(|&d| {
             let mut at = ship_in(ship, d);
@@ -89,28 +131,16 @@ pub fn depth_groups(ship: &Ship) -> Vec<DepthGroup> {
                     }
                 }
             }
-            let reported = conditions.len();
+            // A file without conditions or route reports 0 kn in head
+            // seas, as with one depth.
             let alone = depths.len() == 1 && conditions.is_empty();
+            let reported = if alone { 1 } else { conditions.len() };
             if conditions.is_empty() {
                 conditions.push(Condition::from_knots_and_degrees(0.0, 180.0).at_depth(d));
             }
-            let plan = Plan::for_conditions(&at, conditions);
-            DepthGroup {
-                water_depth: d,
-                ship: at,
-                plan,
-                // A file without conditions or route reports 0 kn in head
-                // seas, as with one depth.
-                numbers: vec![0; if alone { 1 } else { reported }],
-                areas,
-            }
+            (at, conditions, reported, areas)
         })
-        .collect();
-    number(ship, &depths, &mut groups);
-    for g in &mut groups {
-        g.plan.numbers = g.numbers.clone();
-    }
-    groups
+        .collect()
 }
 
 /// Numbers the groups' conditions: the file's `[[condition]]` keep their

@@ -69,14 +69,47 @@ pub struct Resonance {
 
 /// The wave band [ω_lo, ω_hi] of the default grid (see the module doc).
 pub fn wave_band(sea_states: &[SeaState], length: f64, water: &Water) -> (f64, f64) {
-    let mut lo = water.frequency_of_wavelength(LONGEST_WAVE * length);
-    let mut hi = water.frequency_of_wavelength(SHORTEST_WAVE * length);
+    wave_band_with(spectral_band(sea_states), length, water)
+}
+
+/// The band of the spectra alone: the union of every sea state's band
+/// holding all but [`DEFAULT_TAIL_FRACTION`] of its variance (None without
+/// sea states). It does not depend on the water depth (the spectra are
+/// given in ω₀), so a run with several depths computes it once.
+///
+/// A band depends on the spectrum's shape (ω_p and γ), not on H_s (S_ζ is
+/// H_s² times a function of ω/ω_p and γ), so it is found once per distinct
+/// shape, on H_s = 1 m, in parallel: a route's scatter tables repeat a few
+/// T_p classes over many H_s classes.
+pub fn spectral_band(sea_states: &[SeaState]) -> Option<(f64, f64)> {
+    use rayon::prelude::*;
+    let mut shapes: Vec<WaveSpectrum> = Vec::new();
     for sea in sea_states {
-        let (a, b) = WaveSpectrum::new(sea).band(DEFAULT_TAIL_FRACTION);
-        lo = lo.min(a);
-        hi = hi.max(b);
+        let mut s = WaveSpectrum::new(sea);
+        s.significant_height = 1.0;
+        if !shapes
+            .iter()
+            .any(|t| t.peak_frequency == s.peak_frequency && t.gamma == s.gamma)
+        {
+            shapes.push(s);
+        }
     }
-    (lo, hi)
+    shapes
+        .par_iter()
+        .map(|s| s.band(DEFAULT_TAIL_FRACTION))
+        .reduce_with(|x, y| (x.0.min(y.0), x.1.max(y.1)))
+}
+
+/// The wave band of the default grid from the spectra's band `spectral`
+/// ([`spectral_band`]) and the wavelengths from [`LONGEST_WAVE`] to
+/// [`SHORTEST_WAVE`] × `length` in `water`.
+pub fn wave_band_with(spectral: Option<(f64, f64)>, length: f64, water: &Water) -> (f64, f64) {
+    let lo = water.frequency_of_wavelength(LONGEST_WAVE * length);
+    let hi = water.frequency_of_wavelength(SHORTEST_WAVE * length);
+    match spectral {
+        Some((a, b)) => (lo.min(a), hi.max(b)),
+        None => (lo, hi),
+    }
 }
 
 /// Every ω₀ at which |ω_e| = ω_r (1 + δ) for δ ∈ {−margin, 0, +margin},

@@ -353,7 +353,7 @@ impl Assessment {
     /// The resources a run of `ship` is expected to need (what
     /// [`Assessment::with_options`] checks against its limits first).
     pub fn estimate(ship: &Ship) -> resources::Estimate {
-        resources::Estimate::of(ship, directions(&depths::depth_groups(ship)))
+        resources::Estimate::of(ship, depths::direction_count(ship))
     }
 
     /// [`Assessment::new`] with explicit [`Options`]: the stages in order,
@@ -366,9 +366,9 @@ impl Assessment {
         let mut timings = Timings::default();
         let mut warnings: Vec<String> = ship.warnings.iter().map(|w| w.to_string()).collect();
         warnings.extend(checks::equilibrium_warning(ship));
-        let groups = depths::depth_groups(ship);
-        let estimate = resources::Estimate::of(ship, directions(&groups));
+        let estimate = resources::Estimate::of(ship, depths::direction_count(ship));
         options.limits.check(&estimate)?;
+        let groups = depths::depth_groups(ship);
 
         let t = Instant::now();
         let modes = dry_modes(ship)?;
@@ -520,15 +520,6 @@ struct Solved {
     added_mass_factors: Vec<f64>,
     cuts: Vec<f64>,
     midship_cut: usize,
-}
-
-/// Every direction the groups solve.
-fn directions(groups: &[depths::DepthGroup]) -> usize {
-    groups
-        .iter()
-        .filter(|g| g.reports())
-        .map(|g| g.plan.directions.len())
-        .sum()
 }
 
 /// Adds `warning` unless it is already there (the depths' groups repeat

@@ -84,30 +84,24 @@ impl Plan {
     /// The plan of `ship` for the conditions `conditions` (with the
     /// spreading directions of its sea states).
     pub fn for_conditions(ship: &Ship, conditions: Vec<Condition>) -> Plan {
-        let spectra = ship.spectra();
-        let mut spreads: Vec<f64> = vec![0.0];
-        for s in &spectra {
-            if !spreads.contains(&s.spreading_exponent) {
-                spreads.push(s.spreading_exponent);
-            }
-        }
-        let mut directions: Vec<Condition> = Vec::new();
-        for c in &conditions {
-            for &s in &spreads {
-                for (theta, _) in spreading(s) {
-                    let d = Condition::from_knots_and_degrees(
-                        c.speed_knots,
-                        c.heading_deg + theta.to_degrees(),
-                    );
-                    if find(&directions, &d).is_none() {
-                        directions.push(d);
-                    }
-                }
-            }
-        }
+        let spectral = match &ship.analysis.frequencies {
+            Some(_) => None,
+            None => grid::spectral_band(&ship.spectra()),
+        };
+        Self::in_spectral_band(ship, conditions, spectral)
+    }
+
+    /// [`Plan::for_conditions`] with the spectra's band `spectral` already
+    /// known ([`grid::spectral_band`]; unused with the file's own grid).
+    pub fn in_spectral_band(
+        ship: &Ship,
+        conditions: Vec<Condition>,
+        spectral: Option<(f64, f64)>,
+    ) -> Plan {
+        let directions = directions_of(ship, &conditions);
         let band = match &ship.analysis.frequencies {
             Some(g) => (g.values()[0], g.values()[g.values().len() - 1]),
-            None => grid::wave_band(&spectra, ship.length_pp, &ship.water),
+            None => grid::wave_band_with(spectral, ship.length_pp, &ship.water),
         };
         Plan {
             numbers: (0..conditions.len()).collect(),
@@ -253,6 +247,32 @@ pub fn resonances(ship: &Ship, modes: &DryModes, wet: &[WetMode]) -> Vec<Resonan
             omega: w.omega,
         })
         .collect()
+}
+
+/// Every wave direction `conditions` need in `ship`'s sea states: each
+/// condition's, and the spreading directions around it.
+pub fn directions_of(ship: &Ship, conditions: &[Condition]) -> Vec<Condition> {
+    let mut spreads: Vec<f64> = vec![0.0];
+    for s in &ship.spectra() {
+        if !spreads.contains(&s.spreading_exponent) {
+            spreads.push(s.spreading_exponent);
+        }
+    }
+    let mut directions: Vec<Condition> = Vec::new();
+    for c in conditions {
+        for &s in &spreads {
+            for (theta, _) in spreading(s) {
+                let d = Condition::from_knots_and_degrees(
+                    c.speed_knots,
+                    c.heading_deg + theta.to_degrees(),
+                );
+                if find(&directions, &d).is_none() {
+                    directions.push(d);
+                }
+            }
+        }
+    }
+    directions
 }
 
 /// True if `a` and `b` are the same wave direction: the same speed and the

@@ -3,9 +3,10 @@
 //! `water_depth` of their own are solved at it, the others in the run's
 //! water, and the route assembles each area from the responses at its own
 //! depth. Reference: the same file run whole at each depth (every depth
-//! field removed, `Ship::at_depth` for the finite one), on the same
-//! wave-frequency grid (`[analysis.frequencies]`) and the same headings at
-//! every depth, so that the section frequencies coincide too.
+//! field removed, `Ship::at_depth` for the finite one). Every depth's plan
+//! spans the whole file's spectra, and the file has the same headings at
+//! both depths, so the default wave grids and the section frequencies
+//! coincide with the reference runs'.
 
 use super::route::{barge, sea_state};
 use springing::assessment::Assessment;
@@ -24,8 +25,7 @@ fn file(depths: bool) -> Ship {
         }
     };
     let extra = format!(
-        "[analysis.frequencies]\nmin = 0.3\nmax = 3.0\ncount = 60\n\n\
-         [[condition]]\nspeed_knots = 6.0\nheading_deg = 180.0\n\n\
+        "[[condition]]\nspeed_knots = 6.0\nheading_deg = 180.0\n\n\
          [[condition]]\nspeed_knots = 6.0\nheading_deg = 150.0\n{}\n\
          [[condition]]\nspeed_knots = 6.0\nheading_deg = 150.0\n\n{}\n\
          [[area]]\nname = \"open\"\nfraction_of_time = 0.25\nhs = [2.0]\ntp = [6.0]\nprobability = [[1.0]]\nspectrum = \"jonswap\"\n\n\
@@ -36,8 +36,6 @@ fn file(depths: bool) -> Ship {
         sea_state(2.0, 6.0),
         depth(5.0)
     );
-    // The file's analysis section already has [analysis]; the frequency
-    // table follows the fatigue tables here, which TOML allows.
     barge(&extra, 1.0)
 }
 
