@@ -29,6 +29,20 @@ pub fn exp4_parts(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     (e.re.to_array(), e.im.to_array())
 }
 
+/// e^{a_i} and the real and imaginary parts of e^{a_i + i b_i} for four
+/// lanes: [`exp4_parts`] with the modulus it multiplies the cosine and
+/// sine by (the same values, bit for bit).
+#[inline]
+pub fn exp4_modulus_parts(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let modulus = f64x4::from(a).exp();
+    let (sin, cos) = f64x4::from(b).sin_cos();
+    (
+        modulus.to_array(),
+        (modulus * cos).to_array(),
+        (modulus * sin).to_array(),
+    )
+}
+
 /// The mean of e^c over a segment on which c is linear,
 /// (e^{c₁} − e^{c₀})/d with d = c₁ − c₀, from e₀ = e^{c₀} and e₁ = e^{c₁};
 /// by the series e₀ (e^d − 1)/d = e₀ Σ dⁿ/(n+1)! when |d| < 0.01 (to d⁶:
@@ -540,6 +554,17 @@ mod tests {
         for (e, z) in exp_all(&z).iter().zip(&z) {
             let exact = z.exp();
             assert!((e - exact).norm() <= 4e-16 * exact.norm() + 1e-300, "{z}");
+        }
+    }
+
+    /// The modulus form gives exp4_parts' parts bit for bit and e^a.
+    #[test]
+    fn modulus_parts_are_exp4_parts_with_the_modulus() {
+        let (a, b) = ([-700.0, -3.5, 0.0, 20.0], [1e3, -2.0, 0.7, 0.0]);
+        let (m, re, im) = exp4_modulus_parts(a, b);
+        assert_eq!((re, im), exp4_parts(a, b));
+        for l in 0..4 {
+            assert!((m[l] - a[l].exp()).abs() <= 2.5e-16 * a[l].exp(), "{l}");
         }
     }
 

@@ -24,7 +24,7 @@ use super::geometry::{SectionMesh, SectionShape};
 use super::panel::Panel;
 use super::radiation::{Frequency, HeaveRadiation, SymmetricSolution};
 use crate::error::SectionError;
-use crate::simd::{exp4_parts, weighted_sum};
+use crate::simd::{exp4_modulus_parts, weighted_sum};
 use crate::water::Water;
 use num_complex::Complex64;
 
@@ -85,10 +85,48 @@ pub fn incident_depth_weight(k: f64, depth: Option<f64>) -> f64 {
     depth.map_or(0.0, |h| (-2.0 * k * h).exp())
 }
 
+/// The bottom's part of the incident wave's depth factor in water of
+/// depth h, f(z) = (e^{kz} + q e^{−kz})/(1 + q), q = e^{−2kh}: kept as
+/// e^{−kh} so that the image term relative to the free-surface one,
+/// r(z) = q e^{−2kz} = (e^{−kh}/e^{kz})², follows from e^{kz} without an
+/// exponential of its own (e^{−k(z+h)} ≤ 1 in the fluid, no overflow).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct DepthImage {
+    /// e^{−kh}.
+    below_depth: f64,
+    /// 1 + q.
+    norm: f64,
+}
+
+impl DepthImage {
+    /// The image of wave number `k` in water of depth `depth` (None in
+    /// deep water, and where q = e^{−2kh} underflows to 0: the depth
+    /// factor is then e^{kz} to the last bit, as [`incident_depth_weight`]
+    /// has it).
+    pub(crate) fn new(k: f64, depth: Option<f64>) -> Option<DepthImage> {
+        let q = incident_depth_weight(k, depth);
+        let h = depth?;
+        (q > 0.0).then(|| DepthImage {
+            below_depth: (-k * h).exp(),
+            norm: 1.0 + q,
+        })
+    }
+
+    /// 1 + q.
+    pub(crate) fn norm(self) -> f64 {
+        self.norm
+    }
+
+    /// e^{−k(z+h)} from the free-surface term's e^{kz} = `modulus`.
+    pub(crate) fn root_ratio(self, modulus: f64) -> f64 {
+        self.below_depth / modulus
+    }
+}
+
 /// [`haskind_weights`] into `out` (cleared first): for f = e^{kz},
 /// w = 2 Re[e^{kz + iky sin β}(k n_z + i k sin β n_y)] L at each midpoint
 /// (L n = (Δz, −Δy)); in finite depth the same with e^{−kz} added with
-/// weight q and the sum divided by 1 + q.
+/// weight q and the sum divided by 1 + q ([`midpoint_weight`]).
 pub fn haskind_weights_into(
     mesh: &SectionMesh,
     k: f64,
@@ -97,37 +135,59 @@ pub fn haskind_weights_into(
     out: &mut Vec<f64>,
 ) {
     out.clear();
-    exponential_weights(mesh, k, 1.0, sin_beta, out);
-    let q = incident_depth_weight(k, depth);
-    if q > 0.0 {
-        let mut image = Vec::with_capacity(out.len());
-        exponential_weights(mesh, k, -1.0, sin_beta, &mut image);
-        for (w, v) in out.iter_mut().zip(image) {
-            *w = (*w + q * v) / (1.0 + q);
+    exponential_weights(mesh, k, sin_beta, DepthImage::new(k, depth), out);
+}
+
+/// The Haskind weight 2 ∂/∂n[f(z) cos(k y sin β)] L of one midpoint
+/// from e = e^{kz + iky sin β} and the panel's (Δy, Δz): in deep water
+/// 2k (−Δy Re e − sin β Δz Im e); in finite depth the image term
+/// q e^{−kz + iky sin β} = r e (r = q e^{−2kz} = t², t = e^{−k(z+h)},
+/// [`DepthImage::root_ratio`]) enters with the opposite sign of its
+/// z-derivative: 2k [−Δy Re e (1 − r) − sin β Δz Im e (1 + r)]/(1 + q).
+#[inline(always)]
+fn midpoint_weight(
+    k: f64,
+    sin_beta: f64,
+    e: Complex64,
+    image: Option<(DepthImage, f64)>,
+    dy: f64,
+    dz: f64,
+) -> f64 {
+    match image {
+        None => 2.0 * k * (e.re * -dy - e.im * sin_beta * dz),
+        Some((image, t)) => {
+            let r = t * t;
+            2.0 * k * (e.re * -dy * (1.0 - r) - e.im * sin_beta * dz * (1.0 + r)) / image.norm()
         }
     }
 }
 
-/// 2 ∂/∂n[e^{σkz} cos(k y sin β)] L (σ = `sign`, ±1) at every body
-/// midpoint, appended to `out`, four midpoints at a time
-/// ([`crate::simd::exp4_parts`]).
-fn exponential_weights(mesh: &SectionMesh, k: f64, sign: f64, sin_beta: f64, out: &mut Vec<f64>) {
-    let (a, b) = (sign * k, k * sin_beta);
+/// 2 ∂/∂n[f(z) cos(k y sin β)] L at every body midpoint, appended to
+/// `out`, four midpoints at a time ([`crate::simd::exp4_modulus_parts`]:
+/// one complex exponential per midpoint in any depth).
+fn exponential_weights(
+    mesh: &SectionMesh,
+    k: f64,
+    sin_beta: f64,
+    image: Option<DepthImage>,
+    out: &mut Vec<f64>,
+) {
+    let b = k * sin_beta;
     for chunk in mesh.body.chunks(4) {
         let (mut az, mut by, mut dy, mut dz) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
             let m = p.midpoint();
-            az[l] = a * m[1];
+            az[l] = k * m[1];
             by[l] = b * m[0];
             dy[l] = p.b[0] - p.a[0];
             dz[l] = p.b[1] - p.a[1];
         }
-        let (re, im) = exp4_parts(az, by);
-        let mut w = [0.0; 4];
-        for l in 0..4 {
-            w[l] = 2.0 * k * (sign * re[l] * -dy[l] - im[l] * sin_beta * dz[l]);
+        let (modulus, re, im) = exp4_modulus_parts(az, by);
+        for l in 0..chunk.len() {
+            let image = image.map(|i| (i, i.root_ratio(modulus[l])));
+            let e = Complex64::new(re[l], im[l]);
+            out.push(midpoint_weight(k, sin_beta, e, image, dy[l], dz[l]));
         }
-        out.extend_from_slice(&w[..chunk.len()]);
     }
 }
 
@@ -136,7 +196,9 @@ fn exponential_weights(mesh: &SectionMesh, k: f64, sign: f64, sin_beta: f64, out
 /// `fine_out`) together. Along each coarse panel the first fine midpoint,
 /// the coarse midpoint and the second fine midpoint are a quarter panel δ
 /// apart, so e^{c} at all three follows from e^{c} at the first and the
-/// step e^{c(δ)}: two exponentials per coarse panel instead of three.
+/// step e^{c(δ)}: two exponentials per coarse panel instead of three, in
+/// any depth (the image term's e^{−k(z+h)} follows from the moduli,
+/// [`DepthImage::root_ratio`]).
 pub fn haskind_weights_nested(
     coarse: &SectionMesh,
     k: f64,
@@ -147,59 +209,36 @@ pub fn haskind_weights_nested(
 ) {
     coarse_out.clear();
     fine_out.clear();
-    nested_exponential_weights(coarse, k, 1.0, sin_beta, coarse_out, fine_out);
-    let q = incident_depth_weight(k, depth);
-    if q > 0.0 {
-        let (mut coarse_image, mut fine_image) = (Vec::new(), Vec::new());
-        nested_exponential_weights(
-            coarse,
-            k,
-            -1.0,
-            sin_beta,
-            &mut coarse_image,
-            &mut fine_image,
-        );
-        for (out, image) in [(coarse_out, coarse_image), (fine_out, fine_image)] {
-            for (w, v) in out.iter_mut().zip(image) {
-                *w = (*w + q * v) / (1.0 + q);
-            }
-        }
-    }
-}
-
-/// The nested form of [`exponential_weights`] (see
-/// [`haskind_weights_nested`]), appended to both outputs.
-fn nested_exponential_weights(
-    coarse: &SectionMesh,
-    k: f64,
-    sign: f64,
-    sin_beta: f64,
-    coarse_out: &mut Vec<f64>,
-    fine_out: &mut Vec<f64>,
-) {
-    let (a, b) = (sign * k, k * sin_beta);
-    let weight =
-        |e: Complex64, dy: f64, dz: f64| 2.0 * k * (sign * e.re * -dy - e.im * sin_beta * dz);
+    let image = DepthImage::new(k, depth);
+    let b = k * sin_beta;
     for chunk in coarse.body.chunks(4) {
         let (mut first, mut first_i) = ([0.0; 4], [0.0; 4]);
         let (mut step, mut step_i) = ([0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
             let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
-            first[l] = a * (p.a[1] + 0.25 * dz);
+            first[l] = k * (p.a[1] + 0.25 * dz);
             first_i[l] = b * (p.a[0] + 0.25 * dy);
-            step[l] = a * 0.25 * dz;
+            step[l] = k * 0.25 * dz;
             step_i[l] = b * 0.25 * dy;
         }
-        let (e_re, e_im) = exp4_parts(first, first_i);
-        let (x_re, x_im) = exp4_parts(step, step_i);
+        let (e_mod, e_re, e_im) = exp4_modulus_parts(first, first_i);
+        let (x_mod, x_re, x_im) = exp4_modulus_parts(step, step_i);
         for (l, p) in chunk.iter().enumerate() {
             let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
             let x = Complex64::new(x_re[l], x_im[l]);
             let e1 = Complex64::new(e_re[l], e_im[l]);
             let middle = e1 * x;
-            coarse_out.push(weight(middle, dy, dz));
-            fine_out.push(weight(e1, 0.5 * dy, 0.5 * dz));
-            fine_out.push(weight(middle * x, 0.5 * dy, 0.5 * dz));
+            // e^{−k(z+h)} at the three points: from the first, stepping
+            // by e^{−kδz} (unused in deep water).
+            let (t1, t_step) = match image {
+                Some(i) => (i.root_ratio(e_mod[l]), 1.0 / x_mod[l]),
+                None => (0.0, 0.0),
+            };
+            let weight =
+                |e, t: f64, dy, dz| midpoint_weight(k, sin_beta, e, image.map(|i| (i, t)), dy, dz);
+            coarse_out.push(weight(middle, t1 * t_step, dy, dz));
+            fine_out.push(weight(e1, t1, 0.5 * dy, 0.5 * dz));
+            fine_out.push(weight(middle * x, t1 * t_step * t_step, 0.5 * dy, 0.5 * dz));
         }
     }
 }

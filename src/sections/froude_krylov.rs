@@ -14,55 +14,70 @@
 //! Mean depth d̄: e^{−k d̄} B = F(β = 180°), so d̄ = −ln(F/B)/k, tending to
 //! the mean draft A/B as k → 0.
 
+use super::diffraction::DepthImage;
 use super::geometry::SectionShape;
-use crate::simd::{exp4_parts, exp_mean};
+use crate::simd::{exp4_modulus_parts, exp_mean};
 use num_complex::Complex64;
 
 /// F(x) for wavenumber `k` and sin β (real: the section is symmetric) in
 /// water of depth `depth` (None: deep): with the depth factor
 /// f(z) = (e^{kz} + q e^{−kz})/(1 + q), q = e^{−2kh}, F is the deep-water
-/// integral plus q times the same integral of e^{−kz}, over 1 + q.
+/// integral plus q times the same integral of e^{−kz}, over 1 + q (both
+/// in one pass over the contour, [`exponential_integral`]).
 pub fn froude_krylov_integral(
     shape: &SectionShape,
     k: f64,
     sin_beta: f64,
     depth: Option<f64>,
 ) -> f64 {
-    let deep = exponential_integral(shape, k, k * sin_beta);
-    let q = super::diffraction::incident_depth_weight(k, depth);
-    if q > 0.0 {
-        (deep + q * exponential_integral(shape, -k, k * sin_beta)) / (1.0 + q)
-    } else {
-        deep
+    match DepthImage::new(k, depth) {
+        None => exponential_integral(shape, k, k * sin_beta, None),
+        Some(image) => exponential_integral(shape, k, k * sin_beta, Some(image)) / image.norm(),
     }
 }
 
-/// 2 ∫_{keel → waterline} e^{a z} cos(b y) dy along the contour.
-/// The exponentials e^{c} of the contour points four at a time
-/// ([`crate::simd::exp4_parts`]); each segment contributes
+/// 2 ∫_{keel → waterline} e^{a z} cos(b y) dy along the contour, plus,
+/// with an `image` (a = k in depth h), the same integral of
+/// q e^{−a z} cos(b y) (q = e^{−2kh}). The exponentials e^{c} of the
+/// contour points four at a time ([`crate::simd::exp4_modulus_parts`]);
+/// the image's q e^{−az + iby} = t² e^{az + iby}, t = e^{−k(z+h)} from the
+/// modulus ([`DepthImage::root_ratio`]), so one complex exponential per
+/// point in any depth. Each segment contributes
 /// 2 Re[Δy (e^{c₁} − e^{c₀})/(c₁ − c₀)], by the series of
 /// e^{c₀} (e^d − 1)/d when |d| = |c₁ − c₀| < 0.01 (to d⁶: 2e-19 truncation;
 /// the difference form then loses at most 1e-14).
-fn exponential_integral(shape: &SectionShape, a: f64, b: f64) -> f64 {
+fn exponential_integral(shape: &SectionShape, a: f64, b: f64, image: Option<DepthImage>) -> f64 {
     let mut sum = 0.0;
-    // The previous point: y, exponent c and e^c.
-    let mut previous: Option<(f64, Complex64, Complex64)> = None;
+    // The previous point: y, exponent c and e^c, and the image's
+    // exponent and q e^{c'} (zero in deep water).
+    let mut previous: Option<(f64, Complex64, Complex64, Complex64, Complex64)> = None;
+    let zero = Complex64::new(0.0, 0.0);
     for chunk in shape.points().chunks(4) {
         let (mut az, mut by) = ([0.0; 4], [0.0; 4]);
         for (l, p) in chunk.iter().enumerate() {
             az[l] = a * p[1];
             by[l] = b * p[0];
         }
-        let (re, im) = exp4_parts(az, by);
+        let (modulus, re, im) = exp4_modulus_parts(az, by);
         for (l, p) in chunk.iter().enumerate() {
             let (c, e) = (Complex64::new(az[l], by[l]), Complex64::new(re[l], im[l]));
-            if let Some((y0, c0, e0)) = previous {
+            let (c_image, e_image) = match image {
+                Some(i) => {
+                    let t = i.root_ratio(modulus[l]);
+                    (Complex64::new(-az[l], by[l]), e * (t * t))
+                }
+                None => (zero, zero),
+            };
+            if let Some((y0, c0, e0, c0_image, e0_image)) = previous {
                 let dy = p[0] - y0;
                 if dy != 0.0 {
                     sum += 2.0 * (dy * exp_mean(c - c0, e0, e)).re;
+                    if image.is_some() {
+                        sum += 2.0 * (dy * exp_mean(c_image - c0_image, e0_image, e_image)).re;
+                    }
                 }
             }
-            previous = Some((p[0], c, e));
+            previous = Some((p[0], c, e, c_image, e_image));
         }
     }
     sum

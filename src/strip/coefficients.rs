@@ -49,7 +49,11 @@ pub fn encounter_frequency(
     water: &Water,
     floor: f64,
 ) -> f64 {
-    let w = water.encounter_frequency(omega_wave, speed, heading);
+    floored_encounter(water.encounter_frequency(omega_wave, speed, heading), floor)
+}
+
+/// ω_e with |ω_e| floored at `floor` (sign kept, + at 0).
+fn floored_encounter(w: f64, floor: f64) -> f64 {
     if w.abs() >= floor {
         w
     } else if w < 0.0 {
@@ -240,20 +244,14 @@ impl<'a> StripModel<'a> {
         &self.water
     }
 
-    /// The wave seen by the ship in `condition` at wave frequency ω₀.
+    /// The wave seen by the ship in `condition` at wave frequency ω₀ (its
+    /// wave number solved once, for k and for ω_e = ω₀ − k U cos β).
     pub fn encounter(&self, condition: &Condition, omega_wave: f64) -> (Encounter, bool) {
         let floor = min_encounter_frequency(&self.water, self.length_pp);
         let k = self.water.wave_number(omega_wave);
-        let raw = self
-            .water
-            .encounter_frequency(omega_wave, condition.speed, condition.heading);
-        let we = encounter_frequency(
-            omega_wave,
-            condition.speed,
-            condition.heading,
-            &self.water,
-            floor,
-        );
+        // As Water::encounter_frequency, with this k.
+        let raw = omega_wave - k * condition.speed * condition.heading.cos();
+        let we = floored_encounter(raw, floor);
         (
             Encounter {
                 omega_wave,
