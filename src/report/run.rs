@@ -93,6 +93,12 @@ pub fn rounded(v: Value) -> Value {
             }
             _ => Value::Number(n),
         },
+        // The conditions (and their long per-frequency arrays) in parallel:
+        // results.json holds about a million numbers.
+        Value::Array(a) if a.len() >= 16 => {
+            use rayon::prelude::*;
+            Value::Array(a.into_par_iter().map(rounded).collect())
+        }
         Value::Array(a) => Value::Array(a.into_iter().map(rounded).collect()),
         Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, rounded(v))).collect()),
         other => other,
@@ -113,9 +119,10 @@ pub fn results_json(a: &Assessment) -> Value {
         })
         .collect();
     let wet = wet_modes_json(modes, &a.wet);
+    use rayon::prelude::*;
     let conditions: Vec<Value> = a
         .conditions
-        .iter()
+        .par_iter()
         .map(|c| {
             let r = &c.response;
             let bow = modes.x()[modes.x().len() - 1];
