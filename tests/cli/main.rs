@@ -21,6 +21,20 @@ fn ship_path(name: &str) -> String {
         .to_string()
 }
 
+/// `springing run SHIP --out <temp>/springing-TAG-<pid>` on a fresh
+/// directory: its output and the directory.
+fn run_into(ship: &std::path::Path, tag: &str) -> (Output, PathBuf) {
+    let out = std::env::temp_dir().join(format!("springing-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = springing(&[
+        "run",
+        &ship.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    (o, out)
+}
+
 fn write_temp(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("springing-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
@@ -496,14 +510,7 @@ fn svg_texts(path: &std::path::Path) -> Vec<String> {
 #[test]
 fn run_writes_a_complete_assessment() {
     let ship = write_temp("run-barge.toml", &run_ship());
-    let out = std::env::temp_dir().join(format!("springing-run-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let o = springing(&[
-        "run",
-        &ship.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-    ]);
+    let (o, out) = run_into(&ship, "run");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stdout).contains("2-node wet frequency"));
     let summary = std::fs::read_to_string(out.join("summary.md")).expect("summary");
@@ -806,13 +813,7 @@ fn thirty_corrupted_files_fail_cleanly_without_output() {
     assert!(cases.len() >= 30);
     // The base file itself is good.
     let good = write_temp("full-good.toml", FULL);
-    let out = std::env::temp_dir().join(format!("springing-full-good-{}", std::process::id()));
-    let o = springing(&[
-        "run",
-        &good.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-    ]);
+    let (o, out) = run_into(&good, "full-good");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let _ = std::fs::remove_dir_all(&out);
     for (i, (from, to, field)) in cases.iter().enumerate() {
@@ -894,14 +895,7 @@ fn a_condition_with_its_own_depth_is_stated_as_such() {
         "{text}\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\n\n[[condition]]\nspeed_knots = 0.0\nheading_deg = 180.0\nwater_depth = 5.0\n"
     );
     let path = write_temp("two-depths.toml", &text);
-    let out = std::env::temp_dir().join(format!("springing-two-depths-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let o = springing(&[
-        "run",
-        &path.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-    ]);
+    let (o, out) = run_into(&path, "two-depths");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("json"))
