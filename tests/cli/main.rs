@@ -605,14 +605,7 @@ fn run_with_bad_input_writes_nothing() {
         ),
     ] {
         let ship = write_temp("run-bad.toml", &run_ship().replacen(from, to, 1));
-        let out = std::env::temp_dir().join(format!("springing-run-bad-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&out);
-        let o = springing(&[
-            "run",
-            &ship.display().to_string(),
-            "--out",
-            &out.display().to_string(),
-        ]);
+        let (o, out) = run_into(&ship, "run-bad");
         assert!(!o.status.success());
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(
@@ -824,15 +817,7 @@ fn thirty_corrupted_files_fail_cleanly_without_output() {
         );
         let text = FULL.replacen(from, to, 1);
         let path = write_temp(&format!("corrupt-{i}.toml"), &text);
-        let out =
-            std::env::temp_dir().join(format!("springing-corrupt-{}-{i}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&out);
-        let o = springing(&[
-            "run",
-            &path.display().to_string(),
-            "--out",
-            &out.display().to_string(),
-        ]);
+        let (o, out) = run_into(&path, &format!("corrupt-{i}"));
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success(), "case {i} ({to}) accepted");
         assert!(!err.contains("panicked"), "case {i}: panic: {err}");
