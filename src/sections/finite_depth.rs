@@ -57,14 +57,35 @@
 
 use super::e1::exp_e1;
 use super::panel::Panel;
-use crate::quadrature::gauss_legendre;
-use crate::simd::{exp4_parts, exp_mean};
+use crate::simd::{exp4_modulus_parts, exp_mean};
 use crate::water::dispersion;
 use faer::Mat;
 use num_complex::Complex64;
 
 /// Points per Gauss–Legendre piece of the wave-number integral.
 const POINTS_PER_PIECE: usize = 16;
+
+/// The 16-point Gauss–Legendre rule on [0, 1], (node, weight), as
+/// [`crate::quadrature::gauss_legendre`] gives it bit for bit (a test
+/// checks): every correction uses it, twice per frequency and section.
+const PIECE_RULE: [(f64, f64); POINTS_PER_PIECE] = [
+    (0.005299532504175031, 0.013576229705877029),
+    (0.0277124884633837, 0.031126761969323888),
+    (0.06718439880608412, 0.04757925584124645),
+    (0.1222977958224985, 0.06231448562776697),
+    (0.19106187779867811, 0.07479799440828841),
+    (0.2709916111713863, 0.08457825969750128),
+    (0.35919822461037054, 0.0913017075224618),
+    (0.4524937450811813, 0.09472530522753424),
+    (0.5475062549188188, 0.09472530522753424),
+    (0.6408017753896295, 0.0913017075224618),
+    (0.7290083888286136, 0.08457825969750128),
+    (0.8089381222013219, 0.07479799440828841),
+    (0.8777022041775016, 0.06231448562776697),
+    (0.9328156011939159, 0.04757925584124645),
+    (0.9722875115366163, 0.031126761969323888),
+    (0.994700467495825, 0.013576229705877029),
+];
 
 /// The horizontal and vertical extent the kernel must serve: every
 /// |y − y_Q| (with the centreplane mirror, |y + y_Q|) up to
@@ -101,6 +122,17 @@ impl Reach {
             vertical: self.vertical.max(-p[1]),
         }
     }
+}
+
+/// The lengths of the Gauss–Legendre pieces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pieces {
+    /// Growing away from k = 0 as far as the same accuracy allows
+    /// ([`grown_piece`]): the solver's.
+    Grown,
+    /// All of the first piece's length (the reference of the tests).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Uniform,
 }
 
 /// One node of the wave-number quadrature with its three weights.
@@ -141,6 +173,16 @@ impl DepthCorrection {
     /// The correction at K = `k_deep` (None: ω = ∞) in depth `depth` (m)
     /// for points within `reach` (whose vertical extent must be below h).
     pub fn new(k_deep: Option<f64>, depth: f64, reach: Reach) -> DepthCorrection {
+        Self::with_pieces(k_deep, depth, reach, Pieces::Grown)
+    }
+
+    /// [`DepthCorrection::new`] on the pieces of `pieces`.
+    fn with_pieces(
+        k_deep: Option<f64>,
+        depth: f64,
+        reach: Reach,
+        pieces: Pieces,
+    ) -> DepthCorrection {
         let h = depth;
         let decay_length = (2.0 * h - reach.vertical).max(h);
         let k_decay = 38.0 / decay_length;
@@ -165,19 +207,28 @@ impl DepthCorrection {
         if end > *breaks.last().unwrap_or(&0.0) {
             breaks.push(end);
         }
-        let rule = gauss_legendre(POINTS_PER_PIECE);
         let mut nodes = Vec::new();
-        // F's pole at −k₀ limits a piece beginning at k to k + k₀.
+        // Pieces grow away from k = 0 (`grown_piece`); F's pole at −k₀
+        // limits a piece beginning at k to k + k₀, and unsubtracted poles
+        // (beyond the range) the pieces before them (`real_pole_room`).
         let reflected_pole = k0.unwrap_or(f64::INFINITY);
+        let ahead = k_deep.filter(|_| !subtract);
+        let oscillation = 14.0 / reach.horizontal;
         for pair in breaks.windows(2) {
             let (mut start, b) = (pair[0], pair[1]);
             loop {
-                let mut length = piece.min(start + reflected_pole);
+                let free = match pieces {
+                    Pieces::Grown => {
+                        grown_piece(start, oscillation, h).min(real_pole_room(start, ahead, piece))
+                    }
+                    Pieces::Uniform => piece,
+                };
+                let mut length = free.min(start + reflected_pole);
                 let last = start + 1.5 * length >= b;
                 if last {
                     length = b - start;
                 }
-                for &(x, w) in &rule {
+                for &(x, w) in &PIECE_RULE {
                     nodes.push(node(k_deep, h, start + x * length, w * length));
                 }
                 if last {
@@ -321,11 +372,12 @@ impl DepthCorrection {
     /// `derivative`) and, for the points that ask for it, its value (one
     /// row per such point, in order, in `value`).
     ///
-    /// Per point and node the two complex exponentials e^{±k(z+h) + iky}
-    /// (cosh, sinh, e^{kz} and the trigonometric factors follow), four
-    /// nodes at a time ([`crate::simd::exp4_parts`]); per panel vertex and
-    /// node e^{±kz_Q + iky_Q} likewise (shared by the panels meeting
-    /// there); the sum over the nodes is one matrix product.
+    /// Per point and node the two exponentials e^{±k(z+h) + iky} (cosh,
+    /// sinh, e^{kz} and the trigonometric factors follow) from one complex
+    /// exponential and its modulus, four nodes at a time
+    /// ([`crate::simd::exp4_modulus_parts`]); per panel vertex and node
+    /// e^{kz_Q + iky_Q} and e^{−k(z_Q+h) + iky_Q} likewise (shared by the
+    /// panels meeting there); the sum over the nodes is one matrix product.
     ///
     /// The bottom images' logarithms depend on the mesh and the depth
     /// only: `bottom` may give them already computed ([`bottom_images`]).
@@ -355,8 +407,12 @@ impl DepthCorrection {
                     a[l] = n.k * (z + h);
                     b[l] = n.k * y;
                 }
-                let (up_c, up_s) = exp4_parts(a, b);
-                let (down_c, down_s) = exp4_parts(a.map(|v| -v), b);
+                let (modulus, up_c, up_s) = exp4_modulus_parts(a, b);
+                // e^{−k(z+h) + iky} = e^{k(z+h) + iky}/e^{2k(z+h)}
+                // (k(z + h) ≥ 0: 0 where e^{2k(z+h)} overflows).
+                let inverse = modulus.map(|m| 1.0 / (m * m));
+                let down_c: [f64; 4] = std::array::from_fn(|l| up_c[l] * inverse[l]);
+                let down_s: [f64; 4] = std::array::from_fn(|l| up_s[l] * inverse[l]);
                 for (l, n) in nodes.iter().enumerate() {
                     let (i, k) = (4 * chunk + l, n.k);
                     let (c_ch, s_ch, c_sh) = (
@@ -431,28 +487,31 @@ impl DepthCorrection {
         let h = self.depth;
         let m = self.nodes.len();
         let mut moments = Mat::<f64>::zeros(rank, sources.len());
+        let inverse_k: Vec<f64> = self.nodes.iter().map(|n| 1.0 / n.k).collect();
+        // e^{kh} and e^{−kh/2} of every node.
         let depth_exponentials: Vec<[f64; 2]> = self
             .nodes
             .iter()
-            .map(|n| [(n.k * h).exp(), (-n.k * h).exp()])
+            .map(|n| [(n.k * h).exp(), (-0.5 * n.k * h).exp()])
             .collect();
-        // e^{kz + iky} and e^{−kz + iky} at every vertex and node, four nodes
-        // at a time; consecutive panels share their common vertex.
+        // e^{kz + iky} and e^{−k(z+h) + iky} at every vertex and node, four
+        // nodes at a time, the second from the first:
+        // e^{−k(z+h)} = (e^{−kh/2}/e^{kz})² (each factor finite for
+        // −h ≤ z ≤ 0 and kh < 700); consecutive panels share their
+        // common vertex.
         let at = |v: [f64; 2]| -> VertexExponentials {
             let mut out = Vec::with_capacity(m);
-            for nodes in self.nodes.chunks(4) {
+            for (chunk, nodes) in self.nodes.chunks(4).enumerate() {
                 let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
                 for (l, n) in nodes.iter().enumerate() {
                     a[l] = n.k * v[1];
                     b[l] = n.k * v[0];
                 }
-                let (up_c, up_s) = exp4_parts(a, b);
-                let (down_c, down_s) = exp4_parts(a.map(|x| -x), b);
+                let (modulus, up_c, up_s) = exp4_modulus_parts(a, b);
                 for l in 0..nodes.len() {
-                    out.push((
-                        Complex64::new(up_c[l], up_s[l]),
-                        Complex64::new(down_c[l], down_s[l]),
-                    ));
+                    let t = depth_exponentials[4 * chunk + l][1] / modulus[l];
+                    let up = Complex64::new(up_c[l], up_s[l]);
+                    out.push((up, up * (t * t)));
                 }
             }
             out
@@ -465,15 +524,32 @@ impl DepthCorrection {
             };
             let end = at(panel.b);
             let length = panel.length();
+            // The exponents' changes along the panel are k δ and −k δ̄,
+            // δ = Δz + iΔy; beyond the series range of exp_mean its
+            // difference form L (e₁ − e₀) d̄/|d|² is (e₁ − e₀) δ̄ (L/|δ|²)/k
+            // and (e₁ − e₀)(−δ)(L/|δ|²)/k: no division per node.
+            let delta = Complex64::new(panel.b[1] - panel.a[1], panel.b[0] - panel.a[0]);
+            let delta_sqr = delta.norm_sqr();
+            let scale = length / delta_sqr;
             for (i, n) in self.nodes.iter().enumerate() {
                 let k = n.k;
-                let d_up =
-                    Complex64::new(k * (panel.b[1] - panel.a[1]), k * (panel.b[0] - panel.a[0]));
-                let d_down = Complex64::new(-d_up.re, d_up.im);
-                let up = length * exp_mean(d_up, start[i].0, end[i].0);
-                let below = length * exp_mean(d_down, start[i].1, end[i].1);
-                let [grow, decay] = depth_exponentials[i];
-                moments[(2 * i, j)] = 0.5 * (grow * up + decay * below).re;
+                // ∫ e^{kz_Q + iky_Q} ds and ∫ e^{−k(z_Q+h) + iky_Q} ds.
+                let (up, below) = if k * k * delta_sqr < 1e-4 {
+                    let d_up = k * delta;
+                    let d_down = Complex64::new(-d_up.re, d_up.im);
+                    (
+                        length * exp_mean(d_up, start[i].0, end[i].0),
+                        length * exp_mean(d_down, start[i].1, end[i].1),
+                    )
+                } else {
+                    let f = scale * inverse_k[i];
+                    (
+                        (end[i].0 - start[i].0) * delta.conj() * f,
+                        (end[i].1 - start[i].1) * -delta * f,
+                    )
+                };
+                let grow = depth_exponentials[i][0];
+                moments[(2 * i, j)] = 0.5 * (grow * up + below).re;
                 moments[(2 * i + 1, j)] = up.re;
             }
             previous = Some((panel.b, end));
@@ -538,7 +614,7 @@ pub fn bottom_images(depth: f64, points: &[CollocationPoint], sources: &[&Panel]
     Influences { derivative, value }
 }
 
-/// e^{kz + iky} and e^{−kz + iky} of one vertex at every node.
+/// e^{kz + iky} and e^{−k(z+h) + iky} of one vertex at every node.
 type VertexExponentials = Vec<(Complex64, Complex64)>;
 
 /// A point where [`DepthCorrection::influences`] is wanted: the derivative
@@ -560,6 +636,45 @@ pub struct Influences {
     pub derivative: Mat<f64>,
     /// Value rows, one per point that asked for it.
     pub value: Mat<f64>,
+}
+
+/// The ellipse parameter s = (ρ + 1/ρ)/2 of the first piece [0, 2.5/h]
+/// about F's nearest complex pole i k₁, k₁ > π/2h (taken at π/2h):
+/// 2.5 (s² − 1) = π s. Its Bernstein ellipse ρ = 3.32 bounds the
+/// 16-point rule's error by ≈ ρ^{−32} = 2e-17 of the integrand's size.
+fn first_piece_ellipse() -> f64 {
+    let pi = std::f64::consts::PI;
+    (pi + (pi * pi + 25.0).sqrt()) / 5.0
+}
+
+/// The length of the piece starting at wave number `start`: the least of
+/// `oscillation` (14/X_max, for cos kX) and 2.5/h at k = 0 (as the
+/// uniform pieces), and away from k = 0 as long as the same Bernstein
+/// ellipse about F's pole i π/2h allows: the ellipse with foci `start`
+/// and `start` + L through i d has the sum of the focal distances
+/// r₀ + r₁ = s L, so L = 2 (start + s r₀)/(s² − 1), r₀ = |start + i d|,
+/// d = π/2h ([`first_piece_ellipse`]): 2.5/h at 0, growing about 2.5
+/// times the distance from 0 beyond, never beyond `oscillation`. The
+/// integrand is entire elsewhere but for its real poles (subtracted, or
+/// see [`real_pole_room`]) and F's pole at −k₀ (the caller's limit).
+fn grown_piece(start: f64, oscillation: f64, h: f64) -> f64 {
+    let pole_limited = 2.5 / h;
+    if oscillation <= pole_limited {
+        return oscillation;
+    }
+    let d = 0.5 * std::f64::consts::PI / h;
+    let s = first_piece_ellipse();
+    // 2.5/h · (start + s r₀)/(s d): exactly 2.5/h at 0.
+    (pole_limited * (start + s * start.hypot(d)) / (s * d)).min(oscillation)
+}
+
+/// The room that the real pole `ahead` (K ≈ k₀ past the range, when the
+/// poles are not subtracted) leaves a piece starting at `start`: half the
+/// distance to it (the piece then stays its own length away, a Bernstein
+/// ellipse ρ ≥ 3 + √8, as F's pole at −k₀ leaves), never less than
+/// `base` (the uniform pieces' length).
+fn real_pole_room(start: f64, ahead: Option<f64>, base: f64) -> f64 {
+    ahead.map_or(f64::INFINITY, |p| (0.5 * (p - start)).max(base))
 }
 
 /// The end L of the pole-subtracted range: two pieces past k₀ (a piece
@@ -609,4 +724,74 @@ fn exponential_moment(panel: &Panel, a: f64, b: f64, c: f64) -> Complex64 {
     let w = |q: [f64; 2]| Complex64::new(a * q[1] + c, b * q[0]);
     let (wa, wb) = (w(panel.a), w(panel.b));
     panel.length() * exp_mean(wb - wa, wa.exp(), wb.exp())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn piece_rule_is_the_16_point_gauss_legendre_rule() {
+        assert_eq!(
+            PIECE_RULE.to_vec(),
+            crate::quadrature::gauss_legendre(POINTS_PER_PIECE)
+        );
+    }
+
+    /// The grown pieces give the uniform pieces' kernel (Re of the
+    /// correction and its gradient at field and source points over a
+    /// 35 m × 10 m section and its centreplane mirror) to 1e-11 of the
+    /// larger of |value| and 1 and of |gradient| and 0.1 /m (the deep
+    /// source's gradient 1/r at 10 m; the correction's own is often 1e-3),
+    /// at h/T 1.05 … 20, K from 1e-3 to 2 /m and ω = ∞, with fewer nodes
+    /// (measured: 4.2e-12; 4480 nodes against 8160). Both
+    /// meet John's series alike (tests/sections/finite_depth_source.rs).
+    #[test]
+    fn grown_pieces_give_the_uniform_pieces_kernel() {
+        let reach = Reach {
+            horizontal: 35.0,
+            vertical: 10.0,
+        };
+        let points = [
+            [0.0, -10.0],
+            [17.5, -0.3],
+            [8.0, -6.0],
+            [17.5, 0.0],
+            [-17.5, -2.0],
+            [1.0, -9.9],
+        ];
+        let mut worst = 0.0_f64;
+        let (mut grown_nodes, mut uniform_nodes) = (0, 0);
+        for h in [10.5, 12.0, 15.0, 20.0, 40.0, 200.0] {
+            for k in [
+                None,
+                Some(1e-3),
+                Some(0.02),
+                Some(0.1),
+                Some(0.3),
+                Some(0.8),
+                Some(2.0),
+            ] {
+                let grown = DepthCorrection::with_pieces(k, h, reach, Pieces::Grown);
+                let uniform = DepthCorrection::with_pieces(k, h, reach, Pieces::Uniform);
+                grown_nodes += grown.nodes();
+                uniform_nodes += uniform.nodes();
+                for p in points {
+                    for q in points {
+                        let (a, b) = (grown.real_part(p, q), uniform.real_part(p, q));
+                        let value = (a[0] - b[0]).abs() / b[0].abs().max(1.0);
+                        let gradient =
+                            ((a[1] - b[1]).hypot(a[2] - b[2])) / b[1].hypot(b[2]).max(0.1);
+                        assert!(
+                            value < 1e-11 && gradient < 1e-11,
+                            "h {h} K {k:?} P {p:?} Q {q:?}: {value:.2e} {gradient:.2e}"
+                        );
+                        worst = worst.max(value).max(gradient);
+                    }
+                }
+            }
+        }
+        eprintln!("grown against uniform pieces: worst {worst:.2e}, nodes {grown_nodes} against {uniform_nodes}");
+        assert!(grown_nodes < uniform_nodes);
+    }
 }
