@@ -40,12 +40,17 @@
 //! ```
 //!
 //! on composite 16-point Gauss–Legendre pieces with breakpoints at 0, K,
-//! k₀ (replaced by their midpoint when they nearly coincide) and L: the pieces are at most 14/X_max long (X_max the largest
-//! horizontal distance, the cos kX oscillation) and 2.5/h (the poles of F
-//! at ±i k_n, k₁ > π/2h), and run to 38/(2h − Δ_max) (the decay, Δ_max
-//! the largest vertical distance); a piece starting at k is at most
-//! k + k₀ long (F's pole at −k₀). When e^{−k₀(2h − Δ_max)} < e^{−45} the
-//! poles lie where the integrand is negligible and are not subtracted.
+//! k₀ (replaced by their midpoint when they nearly coincide) and L: the
+//! pieces are at most 14/X_max long (X_max the largest horizontal
+//! distance, the cos kX oscillation) and, from k = 0, 2.5/h (the poles of
+//! F at ±i k_n, k₁ > π/2h), growing away from 0 as far as the same
+//! Bernstein ellipse about i π/2h allows (about 2.5 times their distance
+//! from 0: the pole is then relatively farther); they run to
+//! 38/(2h − Δ_max) (the decay, Δ_max the largest vertical distance); a
+//! piece starting at k is at most k + k₀ long (F's pole at −k₀). When
+//! e^{−k₀(2h − Δ_max)} < e^{−45} the poles lie where the integrand is
+//! negligible and are not subtracted (the pieces before them keep half
+//! their distance from them).
 //! Every term is a product of a function of P and one of Q, so the
 //! influence of a panel is a sum over the nodes of closed-form panel
 //! moments ∫ cosh k(z_Q+h) cos k y_Q ds and ∫ e^{k z_Q} cos k y_Q ds
@@ -57,7 +62,7 @@
 
 use super::e1::exp_e1;
 use super::panel::Panel;
-use crate::simd::{exp4_modulus_parts, exp_mean};
+use crate::simd::{exp4_modulus_parts, exp_mean, ln_all};
 use crate::water::dispersion;
 use faer::Mat;
 use num_complex::Complex64;
@@ -575,32 +580,61 @@ impl DepthCorrection {
 /// The bottom images' logarithms ∫_{j ∪ j'} ln r_b ds in depth `depth`
 /// at `points` (derivative rows, value rows as in
 /// [`DepthCorrection::influences`]): the reflection of each panel and of
-/// its centreplane mirror in z = −h, in closed form
-/// ([`Panel::log_integral`]). Independent of the frequency.
+/// its centreplane mirror in z = −h, in closed form (as
+/// [`Panel::log_integral`], which the tests compare): per image part of
+/// length l, with ξ, η the point's local coordinates, u₀ = −ξ, u₁ = l − ξ
+/// and r₀, r₁ its distances from the ends,
+/// ∫ ln r ds = ½(u₁ ln r₁² − u₀ ln r₀²) − l + η α, ∇ = ½ ln(r₀²/r₁²) t + α ν,
+/// α = atan2(η l, η² + u₀u₁) the subtended angle (the images lie below the
+/// bottom, never on the field point). The logarithms of a row four at a
+/// time ([`ln_all`]), one atan2 per part. Independent of the frequency.
 pub fn bottom_images(depth: f64, points: &[CollocationPoint], sources: &[&Panel]) -> Influences {
     let h = depth;
     let n_values = points.iter().filter(|p| p.value).count();
-    let images: Vec<[Panel; 2]> = sources
+    // Each image part as (end A, end B): the panel's and its mirror's.
+    let parts: Vec<[[f64; 2]; 2]> = sources
         .iter()
-        .map(|panel| {
-            let reflect = |p: &Panel| Panel {
-                a: [p.a[0], -2.0 * h - p.a[1]],
-                b: [p.b[0], -2.0 * h - p.b[1]],
-            };
-            [reflect(panel), reflect(&panel.mirrored_in_centreplane())]
+        .flat_map(|panel| {
+            let reflect = |v: [f64; 2]| [v[0], -2.0 * h - v[1]];
+            let mirror = panel.mirrored_in_centreplane();
+            [
+                [reflect(panel.a), reflect(panel.b)],
+                [reflect(mirror.a), reflect(mirror.b)],
+            ]
+        })
+        .collect();
+    let geometry: Vec<([f64; 2], f64)> = parts
+        .iter()
+        .map(|[a, b]| {
+            let l = (b[0] - a[0]).hypot(b[1] - a[1]);
+            ([(b[0] - a[0]) / l, (b[1] - a[1]) / l], l)
         })
         .collect();
     let mut derivative = Mat::<f64>::zeros(points.len(), sources.len());
     let mut value = Mat::<f64>::zeros(n_values, sources.len());
+    let (mut squared, mut logs) = (vec![0.0; 2 * parts.len()], vec![0.0; 2 * parts.len()]);
     let mut value_row = 0;
     for (r, point) in points.iter().enumerate() {
-        let [ny, nz] = point.direction;
-        for (j, pair) in images.iter().enumerate() {
+        let ([py, pz], [ny, nz]) = (point.point, point.direction);
+        for (pair, [a, b]) in squared.chunks_exact_mut(2).zip(&parts) {
+            pair[0] = (py - a[0]).powi(2) + (pz - a[1]).powi(2);
+            pair[1] = (py - b[0]).powi(2) + (pz - b[1]).powi(2);
+        }
+        ln_all(&squared, &mut logs);
+        for j in 0..sources.len() {
             let (mut v, mut d) = (0.0, 0.0);
-            for image in pair {
-                let log = image.log_integral(point.point, false);
-                v += log.value;
-                d += ny * log.d_dy + nz * log.d_dz;
+            for part in [2 * j, 2 * j + 1] {
+                let (a, (t, l)) = (parts[part][0], geometry[part]);
+                let (dy, dz) = (py - a[0], pz - a[1]);
+                let xi = dy * t[0] + dz * t[1];
+                let eta = dy * t[1] - dz * t[0];
+                let (u0, u1) = (-xi, l - xi);
+                let (ln0, ln1) = (logs[2 * part], logs[2 * part + 1]);
+                let alpha = (eta * l).atan2(eta * eta + u0 * u1);
+                v += 0.5 * (u1 * ln1 - u0 * ln0) - l + eta * alpha;
+                let d_xi = 0.5 * (ln0 - ln1);
+                // ν = (t_z, −t_y).
+                d += ny * (d_xi * t[0] + alpha * t[1]) + nz * (d_xi * t[1] - alpha * t[0]);
             }
             derivative[(r, j)] = d;
             if point.value {
@@ -729,6 +763,57 @@ fn exponential_moment(panel: &Panel, a: f64, b: f64, c: f64) -> Complex64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The closed form of the bottom images equals the panels'
+    /// log_integral of each reflected part (value and derivative) to
+    /// 1e-12 of max(|value|, 1), a body and lid mesh in depth 4 m.
+    #[test]
+    fn bottom_images_equal_the_panel_log_integrals() {
+        let shape = super::super::geometry::SectionShape::new(vec![
+            [0.0, -3.0],
+            [4.0, -3.0],
+            [5.0, -2.0],
+            [5.5, 0.0],
+        ]);
+        let mesh = shape.mesh(15, 4);
+        let sources: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
+        let nb = mesh.body.len();
+        let points: Vec<CollocationPoint> = sources
+            .iter()
+            .enumerate()
+            .map(|(i, p)| CollocationPoint {
+                point: p.midpoint(),
+                direction: if i < nb { p.normal() } else { [0.0, 1.0] },
+                value: i < nb,
+            })
+            .collect();
+        let h = 4.0;
+        let fast = bottom_images(h, &points, &sources);
+        let mut value_row = 0;
+        for (r, point) in points.iter().enumerate() {
+            for (j, panel) in sources.iter().enumerate() {
+                let reflect = |p: &Panel| Panel {
+                    a: [p.a[0], -2.0 * h - p.a[1]],
+                    b: [p.b[0], -2.0 * h - p.b[1]],
+                };
+                let (mut v, mut d) = (0.0, 0.0);
+                for image in [reflect(panel), reflect(&panel.mirrored_in_centreplane())] {
+                    let log = image.log_integral(point.point, false);
+                    v += log.value;
+                    d += point.direction[0] * log.d_dy + point.direction[1] * log.d_dz;
+                }
+                let e = (fast.derivative[(r, j)] - d).abs();
+                assert!(e < 1e-12 * d.abs().max(1.0), "{r} {j}: {e:.2e}");
+                if point.value {
+                    let e = (fast.value[(value_row, j)] - v).abs();
+                    assert!(e < 1e-12 * v.abs().max(1.0), "{r} {j}: {e:.2e}");
+                }
+            }
+            if point.value {
+                value_row += 1;
+            }
+        }
+    }
 
     #[test]
     fn piece_rule_is_the_16_point_gauss_legendre_rule() {
