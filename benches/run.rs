@@ -5,8 +5,10 @@
 //! output file. Three hulls: the box barge (one distinct section shape, so
 //! the section stage is cheap) and the Great Lakes 1000- and 730-footers as
 //! shipped (18 conditions, 6 flexible modes, the default wave-frequency
-//! grid of each condition with its refinement), the assessment and its
-//! rendering separately; and the 1000-footer at h/T = 2 (`--water-depth`).
+//! grid of each condition with its refinement; the 1000-footer's route
+//! solves its 12 operating conditions again at Lake Erie's depth, 19 m),
+//! the assessment and its rendering separately; and the 1000-footer wholly
+//! at h/T = 2 (`--water-depth`, Lake Erie's own depth left out).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use springing::assessment::Assessment;
@@ -68,10 +70,14 @@ fn full_run(c: &mut Criterion) {
         if stem == "great-lakes-1000ft" {
             // The same file at h/T = 2 (Lake Erie's mean depth for this draft).
             let draft = ship.hull.as_ref().expect("hull").draft;
-            let shallow = ship
+            let mut shallow = ship
                 .clone()
                 .at_depth(Some(2.0 * draft), "--water-depth")
                 .expect("valid depth");
+            // Lake Erie's own depth left out: the whole file at one depth.
+            for area in shallow.route.iter_mut().flat_map(|r| r.areas.iter_mut()) {
+                area.water_depth = None;
+            }
             group.bench_function(format!("{stem} at h/T = 2"), |b| {
                 b.iter(|| Assessment::new(&shallow, &|_, _, _| {}).expect("runs"))
             });
