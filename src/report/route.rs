@@ -30,15 +30,27 @@ fn years(v: f64) -> String {
 }
 
 /// The largest springing-band RMS midship moment of the file's sea states
-/// (N m) with its condition and sea state.
+/// in the file's conditions (N m), with its condition and sea state (the
+/// route's own conditions, at their areas' depths, have the route's row).
 fn largest_sea_state_springing(a: &Assessment) -> Option<(f64, String)> {
     a.conditions
         .iter()
+        .take(a.ship.conditions.len().max(1))
         .enumerate()
         .flat_map(|(i, c)| {
             c.sea_states.iter().map(move |s| {
                 let rms = s.bending_moment_midship.rms * s.springing_variance_fraction.sqrt();
-                (rms, format!("condition {i}, {}", s.name))
+                let k = &c.response.condition;
+                let depth = c
+                    .water_depth
+                    .map_or(String::new(), |h| format!(", h = {h} m"));
+                (
+                    rms,
+                    format!(
+                        "condition {i}: {} kn, {}°{depth}; {}",
+                        k.speed_knots, k.heading_deg, s.name
+                    ),
+                )
             })
         })
         .max_by(|x, y| x.0.total_cmp(&y.0))
@@ -162,7 +174,7 @@ pub fn headline(s: &mut String, a: &Assessment) {
     if let Some((rms, at)) = largest_sea_state_springing(a) {
         let _ = writeln!(
             s,
-            "| largest springing RMS midship moment, the file's sea states | {:.1} MN m ({at}) |",
+            "| largest springing RMS midship moment, the file's sea states and conditions | {:.1} MN m ({at}) |",
             rms / 1e6
         );
     }
