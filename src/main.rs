@@ -432,7 +432,17 @@ fn coefficients(args: CoefficientsArgs) -> Result<String, springing::Error> {
             "a heading in degrees from 0 (following seas) to below 360 (180 = head seas)",
         )));
     }
-    let condition = springing::ship::Condition::from_knots_and_degrees(speed, heading);
+    // The file's first condition, when it is the one solved, keeps its own
+    // depth (everything else is in the run's water).
+    let own_depth = first
+        .filter(|_| speed_knots.is_none() && heading_deg.is_none())
+        .and_then(|c| c.water_depth);
+    let condition =
+        springing::ship::Condition::from_knots_and_degrees(speed, heading).at_depth(own_depth);
+    let ship = match own_depth {
+        Some(h) => springing::assessment::depths::ship_in(&ship, Some(h)),
+        None => ship,
+    };
     for w in &ship.warnings {
         let _ = writeln!(std::io::stderr(), "warning: {w}");
     }

@@ -398,12 +398,17 @@ impl Assessment {
             let model = response_model(at, &modes, &sections)?;
             timings.strip_and_wet_modes += t.elapsed().as_secs_f64();
             for w in checks::convergence_warnings(&modes, &model.wet) {
-                push_once(&mut warnings, w);
+                push_once(
+                    &mut warnings,
+                    format!("{w}{}", depths::at_depth_words(&groups, g)),
+                );
             }
             let grids = group
                 .plan
                 .wave_grids(at, &plan::resonances(at, &modes, &model.wet));
-            warnings.extend(grids.warnings.iter().cloned());
+            for w in &grids.warnings {
+                push_once(&mut warnings, w.clone());
+            }
 
             if g == 0 {
                 let t = Instant::now();

@@ -33,9 +33,15 @@ fn years(v: f64) -> String {
 /// in the file's conditions (N m), with its condition and sea state (the
 /// route's own conditions, at their areas' depths, have the route's row).
 fn largest_sea_state_springing(a: &Assessment) -> Option<(f64, String)> {
+    // A file without conditions or route reports 0 kn in head seas.
+    let own = if a.ship.conditions.is_empty() && a.ship.route.is_none() {
+        1
+    } else {
+        a.ship.conditions.len()
+    };
     a.conditions
         .iter()
-        .take(a.ship.conditions.len().max(1))
+        .take(own)
         .enumerate()
         .flat_map(|(i, c)| {
             c.sea_states.iter().map(move |s| {

@@ -126,7 +126,7 @@ impl DepthImage {
 /// [`haskind_weights`] into `out` (cleared first): for f = e^{kz},
 /// w = 2 Re[e^{kz + iky sin β}(k n_z + i k sin β n_y)] L at each midpoint
 /// (L n = (Δz, −Δy)); in finite depth the same with e^{−kz} added with
-/// weight q and the sum divided by 1 + q ([`midpoint_weight`]).
+/// weight q and the sum divided by 1 + q (`midpoint_weight`).
 pub fn haskind_weights_into(
     mesh: &SectionMesh,
     k: f64,
@@ -198,7 +198,7 @@ fn exponential_weights(
 /// apart, so e^{c} at all three follows from e^{c} at the first and the
 /// step e^{c(δ)}: two exponentials per coarse panel instead of three, in
 /// any depth (the image term's e^{−k(z+h)} follows from the moduli,
-/// [`DepthImage::root_ratio`]).
+/// `DepthImage::root_ratio`).
 pub fn haskind_weights_nested(
     coarse: &SectionMesh,
     k: f64,

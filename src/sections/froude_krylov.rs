@@ -23,7 +23,7 @@ use num_complex::Complex64;
 /// water of depth `depth` (None: deep): with the depth factor
 /// f(z) = (e^{kz} + q e^{−kz})/(1 + q), q = e^{−2kh}, F is the deep-water
 /// integral plus q times the same integral of e^{−kz}, over 1 + q (both
-/// in one pass over the contour, [`exponential_integral`]).
+/// in one pass over the contour, `exponential_integral`).
 pub fn froude_krylov_integral(
     shape: &SectionShape,
     k: f64,

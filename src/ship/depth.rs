@@ -106,16 +106,16 @@ pub fn keel_depth(hull: &Hull) -> f64 {
 }
 
 /// The checks of every `water_depth` of a file's conditions and areas
-/// against its validated hull ([`check_water_depth`]): the errors and the
-/// warnings, each naming its field (`condition[i].water_depth`,
-/// `area[i].water_depth`).
+/// against its validated hull ([`check_water_depth`]; without a valid hull
+/// only that each is a positive number): the errors and the warnings, each
+/// naming its field (`condition[i].water_depth`, `area[i].water_depth`).
 pub(super) fn check_file_depths(
-    hull: &Hull,
+    hull: Option<&Hull>,
     conditions: &[ConditionTable],
     areas: &[AreaTable],
 ) -> (Vec<FieldError>, Vec<FieldError>) {
     let (mut errors, mut warnings) = (Vec::new(), Vec::new());
-    let keel = keel_depth(hull);
+    let keel = hull.map_or(0.0, keel_depth);
     let conditions = conditions
         .iter()
         .enumerate()

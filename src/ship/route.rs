@@ -14,8 +14,6 @@ pub const DEFAULT_LONG_TERM_PROBABILITY: f64 = 1e-8;
 pub const PROBABILITY_SUM_TOLERANCE: f64 = 1e-3;
 /// Largest H_s/λ_p of an occupied class: the breaking limit 1/7.
 pub const MAX_STEEPNESS: f64 = 1.0 / 7.0;
-/// g/2π with g = 9.81 m/s²: λ_p = (g/2π) T_p² in deep water, m/s².
-const DEEP_WATER_WAVELENGTH_PER_PERIOD_SQUARED: f64 = 9.81 / (2.0 * std::f64::consts::PI);
 /// Hours in a year (365.25 days).
 pub const HOURS_PER_YEAR: f64 = 8766.0;
 
@@ -116,6 +114,7 @@ pub(super) fn route(
     fatigue: Option<&FatigueTable>,
     long_term_probability: Option<f64>,
     has_hull: bool,
+    gravity: f64,
     errors: &mut Vec<FieldError>,
 ) -> Option<Route> {
     let start = errors.len();
@@ -139,7 +138,7 @@ pub(super) fn route(
     let validated: Vec<Area> = areas
         .iter()
         .enumerate()
-        .filter_map(|(i, a)| area(i, a, errors))
+        .filter_map(|(i, a)| area(i, a, gravity, errors))
         .collect();
     let total: f64 = areas.iter().map(|a| a.fraction_of_time).sum();
     if (total - 1.0).abs() > PROBABILITY_SUM_TOLERANCE {
@@ -219,6 +218,8 @@ fn life_and_time_at_sea(
 struct AreaProblems<'a> {
     base: String,
     errors: &'a mut Vec<FieldError>,
+    /// g, m/s² (the file's), for the wavelengths of the steepness check.
+    gravity: f64,
 }
 
 impl AreaProblems<'_> {
@@ -232,11 +233,12 @@ impl AreaProblems<'_> {
 }
 
 /// One `[[area]]`.
-fn area(i: usize, a: &AreaTable, errors: &mut Vec<FieldError>) -> Option<Area> {
+fn area(i: usize, a: &AreaTable, gravity: f64, errors: &mut Vec<FieldError>) -> Option<Area> {
     let start = errors.len();
     let mut p = AreaProblems {
         base: format!("area[{i}]"),
         errors,
+        gravity,
     };
     area_classes(a, &mut p);
     let table = occurrences(a, &mut p);
@@ -391,14 +393,18 @@ fn occurrences<'t>(a: &'t AreaTable, p: &mut AreaProblems) -> Option<(&'t Vec<Ve
     for (r, row) in table.iter().enumerate() {
         for (c, &v) in row.iter().enumerate() {
             let (hs, tp) = (a.hs[r], a.tp[c]);
-            let (steepness, limit) = match a.water_depth.filter(|h| h.is_finite() && *h > 0.0) {
+            let depth = a.water_depth.filter(|h| h.is_finite() && *h > 0.0);
+            let (steepness, limit) = match depth {
                 None => (
-                    hs / (DEEP_WATER_WAVELENGTH_PER_PERIOD_SQUARED * tp * tp),
+                    hs / (p.gravity / std::f64::consts::TAU * tp * tp),
                     MAX_STEEPNESS,
                 ),
                 Some(h) => {
-                    let k =
-                        crate::water::dispersion::wave_number(std::f64::consts::TAU / tp, 9.81, h);
+                    let k = crate::water::dispersion::wave_number(
+                        std::f64::consts::TAU / tp,
+                        p.gravity,
+                        h,
+                    );
                     (
                         hs * k / std::f64::consts::TAU,
                         MAX_STEEPNESS * (k * h).tanh(),
@@ -406,7 +412,7 @@ fn occurrences<'t>(a: &'t AreaTable, p: &mut AreaProblems) -> Option<(&'t Vec<Ve
                 }
             };
             if v > 0.0 && steepness > limit {
-                let expected = match a.water_depth {
+                let expected = match depth {
                     None => "seas below the breaking steepness Hs/λp = 1/7 (λp = g Tp²/2π); rows are hs classes, columns tp classes".to_string(),
                     Some(h) => format!("seas below the breaking steepness Hs/λp = tanh(kh)/7 = {limit:.3} at the area's depth {h} m (Miche; λp from ω² = g k tanh kh); rows are hs classes, columns tp classes"),
                 };

@@ -910,6 +910,22 @@ fn a_condition_with_its_own_depth_is_stated_as_such() {
         summary.contains("| water depth | deep: conditions 0 · 5 m (h/T = 2.00): conditions 1 "),
         "{summary}"
     );
+    // `coefficients` solves the file's first condition at its own depth,
+    // and a condition of the options in the run's water.
+    let first_at_depth = write_temp(
+        "first-at-depth.toml",
+        &text.replacen(
+            "speed_knots = 0.0\nheading_deg = 180.0\n\n",
+            "speed_knots = 0.0\nheading_deg = 180.0\nwater_depth = 5.0\n\n",
+            1,
+        ),
+    );
+    let file = first_at_depth.display().to_string();
+    assert_eq!(coefficients_json(&[&file])["water_depth"], 5.0);
+    assert_eq!(
+        coefficients_json(&[&file, "--heading-deg", "180"])["water_depth"],
+        serde_json::Value::Null
+    );
     let check = springing(&["check", &path.display().to_string()]);
     let listing = String::from_utf8_lossy(&check.stdout);
     assert!(

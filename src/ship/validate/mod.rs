@@ -172,17 +172,13 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         raw.fatigue.as_ref(),
         raw.analysis.long_term_probability,
         raw.hull.is_some(),
+        gravity,
         &mut p.0,
     );
     // The depths of the conditions and areas against the hull.
-    let depth_warnings = match &hull {
-        Some(h) => {
-            let (errors, warnings) = super::depth::check_file_depths(h, &raw.condition, &raw.area);
-            p.0.extend(errors);
-            warnings
-        }
-        None => Vec::new(),
-    };
+    let (depth_errors, depth_warnings) =
+        super::depth::check_file_depths(hull.as_ref(), &raw.condition, &raw.area);
+    p.0.extend(depth_errors);
     if !p.0.is_empty() {
         return Err(InputError::Invalid {
             file: file.to_path_buf(),
