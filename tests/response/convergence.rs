@@ -53,11 +53,12 @@ fn results_converge_with_the_section_frequencies() {
 /// four times finer (128 body panels requested, lid panels as long as the
 /// body's): the resonant two-node peak of every condition (the springing
 /// response; its excitation at ω²B/2g ≈ 7 is where the sections are
-/// hardest) and the 2-node wet frequency. Measured: peaks within 1.5 %
-/// (1.3 % in beam seas; the equal body panels of earlier versions were
-/// 5.3 % off there), wet frequency 7.9e-5. Tolerance 3 %, twice the
-/// measured gap: the default mesh is not the converged answer, and this
-/// bounds how far it is.
+/// hardest) and the 2-node wet frequency. Measured: the 18 deep-water
+/// conditions within 1.4 % (1.3 % in beam seas; the equal body panels of
+/// earlier versions were 5.3 % off there), the route's 12 at Lake Erie's
+/// 19 m within 2.6 % (8 kn, 45°, a small quartering-sea peak; the others
+/// within 0.6 %), wet frequency 7.9e-5. Tolerance 3 %: the default mesh is
+/// not the converged answer, and this bounds how far it is.
 #[test]
 fn springing_peaks_converge_with_the_section_meshes() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft.toml");
@@ -75,8 +76,19 @@ fn springing_peaks_converge_with_the_section_meshes() {
     let wet = |a: &Assessment| a.wet.iter().find(|w| w.index == 2).expect("2-node").omega;
     let wet_gap = (wet(&coarse) / wet(&fine) - 1.0).abs();
     let mut worst = 0.0_f64;
+    // Each condition's resonance at its own depth (the route's conditions
+    // are solved again at Lake Erie's 19 m).
+    let wet_at = |a: &Assessment, depth: Option<f64>| {
+        a.wet_at(depth)
+            .iter()
+            .find(|w| w.index == 2)
+            .expect("2-node")
+            .omega
+    };
     for (c, f) in coarse.conditions.iter().zip(&fine.conditions) {
-        let peak = |a: &Assessment, r| two_node_peak(r, &a.modes, Some(wet(a))).map(|p| p.0);
+        let peak = |a: &Assessment, r| {
+            two_node_peak(r, &a.modes, Some(wet_at(a, c.water_depth))).map(|p| p.0)
+        };
         if let (Some(pc), Some(pf)) = (peak(&coarse, &c.response), peak(&fine, &f.response)) {
             worst = worst.max((pc / pf - 1.0).abs());
         }
