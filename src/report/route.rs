@@ -71,6 +71,15 @@ fn depth_in_words(depth: Option<f64>, a: &Assessment) -> String {
     }
 }
 
+/// "deep water" or "h = 19 m, h/T = 2.08" (for running text).
+fn depth_words(depth: Option<f64>, a: &Assessment) -> String {
+    match (depth, &a.ship.hull) {
+        (None, _) => "deep water".to_string(),
+        (Some(h), Some(hull)) => format!("h = {h} m, h/T = {:.2}", h / hull.draft),
+        (Some(h), None) => format!("h = {h} m"),
+    }
+}
+
 /// The run's water depths and what was solved at each: the conditions
 /// (by number) and the route's areas.
 fn water_depths_in_words(a: &Assessment) -> String {
@@ -150,7 +159,12 @@ pub fn headline(s: &mut String, a: &Assessment) {
     if let Some(w) = a.wet.iter().find(|w| w.kind.is_two_node()) {
         let _ = writeln!(
             s,
-            "| wet 2-node frequency (zero speed) | {:.4} Hz ({:.3} rad/s, period {:.2} s) |",
+            "| wet 2-node frequency (zero speed{}) | {:.4} Hz ({:.3} rad/s, period {:.2} s) |",
+            if a.wet_at_file_depths.is_empty() {
+                String::new()
+            } else {
+                format!(", {}", depth_words(a.ship.water.depth.metres(), a))
+            },
             w.frequency_hz,
             w.omega,
             1.0 / w.frequency_hz
@@ -160,8 +174,8 @@ pub fn headline(s: &mut String, a: &Assessment) {
         if let Some(w) = d.wet.iter().find(|w| w.kind.is_two_node()) {
             let _ = writeln!(
                 s,
-                "| wet 2-node frequency at {} (zero speed) | {:.4} Hz ({:.3} rad/s, period {:.2} s) |",
-                depth_in_words(d.water_depth, a),
+                "| wet 2-node frequency (zero speed, {}) | {:.4} Hz ({:.3} rad/s, period {:.2} s) |",
+                depth_words(d.water_depth, a),
                 w.frequency_hz,
                 w.omega,
                 1.0 / w.frequency_hz

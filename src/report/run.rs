@@ -809,6 +809,19 @@ fn principal_data(s: &mut String, a: &Assessment) {
 /// Dry and wet natural frequencies and the springing frequency.
 fn natural_frequencies(s: &mut String, a: &Assessment) {
     let _ = writeln!(s, "\n## Natural frequencies\n");
+    // With several depths the table is the run's own (the others are in
+    // the depth table below and in results.json's wet_modes_by_depth).
+    if !a.wet_at_file_depths.is_empty() {
+        let _ = writeln!(
+            s,
+            "Wet modes in {} (the run's own water; the file's other depths below).\n",
+            a.ship
+                .water
+                .depth
+                .metres()
+                .map_or("deep water".to_string(), |h| format!("water {h} m deep"))
+        );
+    }
     let _ = writeln!(s, "| mode | dry (Hz) | wet, zero speed (Hz) | wet (rad/s) | J_n | dry share of wet mode |\n|---|---|---|---|---|---|");
     for m in &a.modes.modes {
         let wet = a.wet.iter().find(|w| w.index == m.index);
