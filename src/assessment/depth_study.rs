@@ -51,6 +51,18 @@ pub struct DepthWetModes {
     pub wet: Vec<WetMode>,
 }
 
+impl DepthWetModes {
+    /// The wet modes `wet` at depth `water_depth` (m; None: deep water) of
+    /// a hull of draft `draft` (m).
+    pub fn new(water_depth: Option<f64>, draft: f64, wet: Vec<WetMode>) -> DepthWetModes {
+        DepthWetModes {
+            water_depth,
+            depth_over_draft: water_depth.map(|h| h / draft),
+            wet,
+        }
+    }
+}
+
 /// The study for `ship` (with a hull and a 2-node mode among `modes`), from its 2-node wet frequency
 /// `two_node_wet` (rad/s) in the run: None without flexible modes.
 pub fn wet_modes_by_depth(
@@ -110,11 +122,7 @@ pub fn wet_modes_by_depth(
             if !resolved {
                 wet.truncate(2);
             }
-            Ok(Some(DepthWetModes {
-                water_depth: depth,
-                depth_over_draft: depth.map(|h| h / draft),
-                wet,
-            }))
+            Ok(Some(DepthWetModes::new(depth, draft, wet)))
         })
         .collect();
     studies.map(|s| Some(s.into_iter().flatten().collect()))

@@ -31,13 +31,11 @@ pub struct DepthGroup {
     /// route areas (`route` None without any).
     pub ship: Ship,
     /// The plan of those conditions (and the route's operating conditions
-    /// if the group has areas); with no condition, the plan of 0 kn in head
-    /// seas, whose band and resonances the sections still span, but no
-    /// response is solved ([`DepthGroup::reports`] is empty).
+    /// if the group has areas), its `numbers` those of its conditions among
+    /// the run's reported ones; with no condition, the plan of 0 kn in head
+    /// seas, whose band and resonances the sections still span, with no
+    /// number: no response is solved ([`DepthGroup::reports`] is false).
     pub plan: Plan,
-    /// The number of each of the plan's conditions among the run's
-    /// reported conditions (empty if the group reports none).
-    pub numbers: Vec<usize>,
     /// Indices of the file's route areas at this depth.
     pub areas: Vec<usize>,
 }
@@ -45,7 +43,7 @@ pub struct DepthGroup {
 impl DepthGroup {
     /// True if the group has conditions to solve and report.
     pub fn reports(&self) -> bool {
-        !self.numbers.is_empty()
+        !self.plan.numbers.is_empty()
     }
 }
 
@@ -53,9 +51,7 @@ impl DepthGroup {
 /// checked against the hull (validation or `Ship::at_depth`).
 pub fn ship_in(ship: &Ship, depth: Option<f64>) -> Ship {
     let mut at = ship.clone();
-    at.water = at
-        .water
-        .with_depth(depth.map_or(Depth::Infinite, Depth::Finite));
+    at.water = at.water.with_depth(Depth::from_metres(depth));
     at
 }
 
@@ -73,20 +69,17 @@ pub fn depth_groups(ship: &Ship) -> Vec<DepthGroup> {
         .into_iter()
         .map(|(at, conditions, reported, areas)| {
             let water_depth = at.water.depth.metres();
-            let plan = Plan::in_spectral_band(&at, conditions, spectral);
+            let mut plan = Plan::in_spectral_band(&at, conditions, spectral);
+            plan.numbers.truncate(reported);
             DepthGroup {
                 water_depth,
                 ship: at,
                 plan,
-                numbers: vec![0; reported],
                 areas,
             }
         })
         .collect();
     number(ship, &depths, &mut groups);
-    for g in &mut groups {
-        g.plan.numbers = g.numbers.clone();
-    }
     groups
 }
 
@@ -154,12 +147,12 @@ fn number(ship: &Ship, depths: &[Option<f64>], groups: &mut [DepthGroup]) {
             .iter()
             .position(|&d| d == ship.depth_of(c))
             .expect("every condition's depth is one of the run's");
-        groups[g].numbers[taken[g]] = i;
+        groups[g].plan.numbers[taken[g]] = i;
         taken[g] += 1;
     }
     let mut next = ship.conditions.len();
     for (g, group) in groups.iter_mut().enumerate() {
-        for n in group.numbers.iter_mut().skip(taken[g]) {
+        for n in group.plan.numbers.iter_mut().skip(taken[g]) {
             *n = next;
             next += 1;
         }

@@ -324,7 +324,7 @@ impl Assessment {
     pub fn water_at(&self, depth: Option<f64>) -> crate::water::Water {
         self.ship
             .water
-            .with_depth(depth.map_or(crate::water::Depth::Infinite, crate::water::Depth::Finite))
+            .with_depth(crate::water::Depth::from_metres(depth))
     }
 
     /// Runs the pipeline with the default section numerics and limits.
@@ -374,7 +374,9 @@ impl Assessment {
         let modes = dry_modes(ship)?;
         timings.dry_modes = t.elapsed().as_secs_f64();
 
-        let mut solved = Vec::with_capacity(groups.len());
+        let draft = ship.hull_or_error()?.draft;
+        let mut own = None;
+        let mut wet_at_file_depths = Vec::with_capacity(groups.len() - 1);
         let mut wet_by_depth = None;
         let mut numbered: Vec<(usize, ConditionResult)> = Vec::new();
         let mut parts = Vec::new();
@@ -460,20 +462,30 @@ impl Assessment {
                         }
                     })
                     .collect();
-                numbered.extend(group.numbers.iter().copied().zip(results));
+                numbered.extend(group.plan.numbers.iter().copied().zip(results));
                 if let Some(route) = &ship.route {
                     parts.push(route::Components::of(route, &group.areas, &statistics));
                 }
                 timings.statistics += t.elapsed().as_secs_f64();
             }
-            solved.push(Solved {
-                wet: model.wet.clone(),
-                added_mass_factors: model.strip.added_mass_factors.clone(),
-                cuts: model.summation.cuts.clone(),
-                midship_cut: model.cut_near(0.5 * ship.length_pp),
-                frequencies,
-                sections,
-            });
+            // The run's own depth keeps its sections and model data for the
+            // reports; the file's other depths their wet modes.
+            if g == 0 {
+                own = Some(Solved {
+                    wet: model.wet.clone(),
+                    added_mass_factors: model.strip.added_mass_factors.clone(),
+                    cuts: model.summation.cuts.clone(),
+                    midship_cut: model.cut_near(0.5 * ship.length_pp),
+                    frequencies,
+                    sections,
+                });
+            } else {
+                wet_at_file_depths.push(depth_study::DepthWetModes::new(
+                    group.water_depth,
+                    draft,
+                    model.wet.clone(),
+                ));
+            }
         }
         numbered.sort_by_key(|(n, _)| *n);
         let conditions = numbered.into_iter().map(|(_, c)| c).collect();
@@ -484,19 +496,7 @@ impl Assessment {
             .map(|r| route::assess(ship, r, route::Components::join(parts)));
         timings.statistics += t.elapsed().as_secs_f64();
 
-        let mut solved = solved.into_iter();
-        let own = solved.next().expect("the run's own depth is group 0");
-        let wet_at_file_depths = groups[1..]
-            .iter()
-            .zip(solved)
-            .map(|(g, s)| depth_study::DepthWetModes {
-                water_depth: g.water_depth,
-                depth_over_draft: g
-                    .water_depth
-                    .map(|h| h / ship.hull.as_ref().map_or(1.0, |x| x.draft)),
-                wet: s.wet,
-            })
-            .collect();
+        let own = own.expect("the run's own depth is group 0");
         Ok(Assessment {
             ship: ship.clone(),
             modes,

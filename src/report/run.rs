@@ -283,49 +283,46 @@ pub fn rao_csv(a: &Assessment, i: usize) -> String {
 fn wet_frequency_by_depth_plot(a: &Assessment) -> Result<String, PlotError> {
     let study = a.wet_by_depth.as_deref().unwrap_or(&[]);
     let mut series = Vec::new();
-    for (k, name) in ["2-node"].iter().enumerate() {
-        let hz = |d: &crate::assessment::depth_study::DepthWetModes| {
-            d.wet
-                .iter()
-                .filter(|w| w.kind.is_flexible())
-                .nth(k)
-                .map(|w| w.frequency_hz)
-        };
-        let finite: Vec<(f64, f64)> = study
+    let hz = |d: &crate::assessment::depth_study::DepthWetModes| {
+        d.wet
             .iter()
-            .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
-            .collect();
-        let deep = study.iter().find(|d| d.water_depth.is_none()).and_then(hz);
-        if let (Some(deep), Some(first), Some(last)) = (deep, finite.first(), finite.last()) {
-            series.push(Series {
-                label: format!("{name} deep water {deep:.3} Hz"),
-                points: vec![(first.0, deep), (last.0, deep)],
-                style: Style::Dashed,
-            });
-        }
-        series.push(Series::new(format!("{name} wet"), finite.clone()));
+            .find(|w| w.kind.is_two_node())
+            .map(|w| w.frequency_hz)
+    };
+    let finite: Vec<(f64, f64)> = study
+        .iter()
+        .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
+        .collect();
+    let deep = study.iter().find(|d| d.water_depth.is_none()).and_then(hz);
+    if let (Some(deep), Some(first), Some(last)) = (deep, finite.first(), finite.last()) {
         series.push(Series {
-            label: "depths computed".into(),
-            points: finite,
-            style: Style::Markers,
+            label: format!("2-node deep water {deep:.3} Hz"),
+            points: vec![(first.0, deep), (last.0, deep)],
+            style: Style::Dashed,
         });
-        let file: Vec<(f64, f64)> = a
+    }
+    series.push(Series::new("2-node wet", finite.clone()));
+    series.push(Series {
+        label: "depths computed".into(),
+        points: finite,
+        style: Style::Markers,
+    });
+    let file: Vec<(f64, f64)> = a
+        .wet_at_file_depths
+        .iter()
+        .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
+        .collect();
+    if !file.is_empty() {
+        let depths: Vec<String> = a
             .wet_at_file_depths
             .iter()
-            .filter_map(|d| Some((d.depth_over_draft?, hz(d)?)))
+            .filter_map(|d| d.water_depth.map(|h| format!("{h} m")))
             .collect();
-        if !file.is_empty() {
-            let depths: Vec<String> = a
-                .wet_at_file_depths
-                .iter()
-                .filter_map(|d| d.water_depth.map(|h| format!("{h} m")))
-                .collect();
-            series.push(Series {
-                label: format!("the file's depths ({}; the run's grid)", depths.join(", ")),
-                points: file,
-                style: Style::Markers,
-            });
-        }
+        series.push(Series {
+            label: format!("the file's depths ({}; the run's grid)", depths.join(", ")),
+            points: file,
+            style: Style::Markers,
+        });
     }
     svg(
         &[Panel {

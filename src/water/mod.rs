@@ -21,6 +21,12 @@ pub enum Depth {
 }
 
 impl Depth {
+    /// The depth of h metres, deep water if None (the inverse of
+    /// [`Depth::metres`]).
+    pub fn from_metres(h: Option<f64>) -> Depth {
+        h.map_or(Depth::Infinite, Depth::Finite)
+    }
+
     /// h in metres, None in deep water.
     pub fn metres(&self) -> Option<f64> {
         match self {
