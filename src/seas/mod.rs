@@ -11,9 +11,12 @@
 //! - [`statistics`]: moments, RMS, significant values, T_z, bandwidth,
 //!   expected maximum;
 //! - [`fatigue`]: S–N curves and damage rates;
-//! - [`long_term`]: the long-term peak distribution over many sea states.
+//! - [`long_term`]: the long-term peak distribution over many sea states;
+//! - [`rainflow`]: rainflow counting of a time series (ASTM E1049) and
+//!   Miner's damage of its cycles.
 
 pub mod fatigue;
 pub mod long_term;
+pub mod rainflow;
 pub mod spectrum;
 pub mod statistics;

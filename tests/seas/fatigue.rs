@@ -4,6 +4,7 @@
 use springing::seas::fatigue::{
     cycles_to_failure, dirlik_damage_rate, dirlik_parameters, narrow_band_damage_rate,
 };
+use springing::seas::rainflow::{miner_damage, rainflow};
 use springing::ship::SnCurve;
 
 fn curve(m: f64) -> SnCurve {
@@ -116,45 +117,6 @@ impl Rng {
     }
 }
 
-/// Rainflow ranges of a series (ASTM E1049 three-point method on the turning
-/// points, residue counted as half cycles).
-fn rainflow(x: &[f64]) -> Vec<(f64, f64)> {
-    let mut peaks = vec![x[0]];
-    for w in x.windows(3) {
-        if (w[1] - w[0]) * (w[2] - w[1]) < 0.0 {
-            peaks.push(w[1]);
-        }
-    }
-    peaks.push(x[x.len() - 1]);
-    let mut stack: Vec<f64> = Vec::new();
-    let mut cycles = Vec::new();
-    for p in peaks {
-        stack.push(p);
-        while stack.len() >= 3 {
-            let n = stack.len();
-            let y = (stack[n - 2] - stack[n - 3]).abs();
-            let z = (stack[n - 1] - stack[n - 2]).abs();
-            if z < y {
-                break;
-            }
-            if n == 3 {
-                cycles.push((y, 0.5));
-                stack.remove(0);
-            } else {
-                cycles.push((y, 1.0));
-                let last = stack.pop().unwrap();
-                stack.pop();
-                stack.pop();
-                stack.push(last);
-            }
-        }
-    }
-    for w in stack.windows(2) {
-        cycles.push(((w[1] - w[0]).abs(), 0.5));
-    }
-    cycles
-}
-
 /// Dirlik against rainflow counting of a simulated Gaussian process with a
 /// bimodal (wave + springing-like) spectrum — the second, independent
 /// method Dirlik's formula was fitted to (Dirlik 1985). No published
@@ -200,12 +162,8 @@ fn dirlik_matches_rainflow_counting_for_a_bimodal_spectrum() {
         })
         .collect();
     let duration = samples as f64 * dt;
-    let a = 10f64.powf(c.log_a);
-    let rf: f64 = rainflow(&x)
-        .iter()
-        .map(|(s, n)| n * s.powf(c.m) / a)
-        .sum::<f64>()
-        / duration;
+    // Rainflow counting (ASTM E1049, residue as half cycles) and Miner's sum.
+    let rf = miner_damage(&c, &rainflow(&x)) / duration;
     let dk = dirlik_damage_rate(&c, m);
     let nb = narrow_band_damage_rate(&c, m[0], m[2]);
     println!(
