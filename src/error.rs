@@ -135,6 +135,32 @@ pub enum SectionError {
     },
 }
 
+/// Time-domain stage failure (docs/theory.md §10).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TimeDomainError {
+    /// a + A(∞) is not invertible.
+    #[error("the mass matrix a + A(inf) of the Cummins equation is singular")]
+    SingularMass,
+    /// The realised Cummins model has a growing mode.
+    #[error("the Cummins model of {condition} is unstable: an eigenvalue has real part {real_part:.3e} 1/s at {frequency:.3} rad/s, so a simulation would grow without bound; the radiation-memory fit or the strip coefficients at this speed are not passive there (docs/theory.md §10.4)")]
+    Unstable {
+        /// The condition, in words.
+        condition: String,
+        /// The largest real part, 1/s.
+        real_part: f64,
+        /// |Im| of that eigenvalue, rad/s.
+        frequency: f64,
+    },
+    /// The rational fit of a memory column failed.
+    #[error("rational fit of the radiation memory of mode {column}: {message}")]
+    Fit {
+        /// The column (input mode).
+        column: usize,
+        /// What went wrong.
+        message: String,
+    },
+}
+
 /// Any error of the engine.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -153,6 +179,9 @@ pub enum Error {
         /// Number of failed cases.
         failed: usize,
     },
+    /// Time-domain stage failure.
+    #[error(transparent)]
+    TimeDomain(#[from] TimeDomainError),
     /// A plot could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),

@@ -48,6 +48,49 @@ enum Command {
     /// Runs every validation case (stored references, analytic solutions,
     /// independent methods) and writes validation.md with SVG overlays.
     Validate(ValidateArgs),
+    /// Time-domain simulation of one condition (Cummins equation with the
+    /// radiation memory as a state-space model): an irregular sea state of
+    /// the file, a regular wave or a vertical force pulse (whipping decay);
+    /// writes timeseries.csv, simulation.json and SVG plots.
+    Simulate(SimulateArgs),
+}
+
+/// The arguments of `springing simulate`.
+#[derive(clap::Args)]
+#[command(group(clap::ArgGroup::new("forcing").required(true).args(["sea_state", "regular", "impulse"])))]
+struct SimulateArgs {
+    /// Ship file (TOML) with a [hull] table and [[condition]]s.
+    file: PathBuf,
+    /// The condition to simulate: its number in the file, from 0 (as in
+    /// `springing check`).
+    #[arg(long)]
+    condition: usize,
+    /// An irregular sea: the number of a [[sea_state]] of the file, from 0.
+    #[arg(long)]
+    sea_state: Option<usize>,
+    /// A regular wave of this wave frequency omega0, rad/s (with --amplitude).
+    #[arg(long, requires = "amplitude", allow_hyphen_values = true)]
+    regular: Option<f64>,
+    /// Amplitude of the regular wave, m.
+    #[arg(long, allow_hyphen_values = true)]
+    amplitude: Option<f64>,
+    /// A half-sine vertical force pulse: X (m from the AP), N_S (impulse,
+    /// N s, positive upward) and DURATION (s), e.g. 290,5e6,0.3.
+    #[arg(long, value_name = "X,N_S,DURATION", allow_hyphen_values = true)]
+    impulse: Option<String>,
+    /// Record length, s (default: the sea state's duration; 600 s for a
+    /// regular wave; 120 s for a pulse).
+    #[arg(long, allow_hyphen_values = true)]
+    duration: Option<f64>,
+    /// Seed of the random wave phases (irregular seas).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write every N-th sample to timeseries.csv (the statistics use all).
+    #[arg(long, default_value_t = 1)]
+    every: usize,
+    /// Output directory (default reports/<ship-file-stem>/simulate-<condition>/).
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 /// The arguments of `springing check`.
@@ -226,6 +269,7 @@ fn run(command: Command) -> Result<String, springing::Error> {
         Command::Modes(args) => modes(args),
         Command::Sections(args) => sections(args),
         Command::Coefficients(args) => coefficients(args),
+        Command::Simulate(args) => simulate(args),
     }
 }
 
@@ -288,6 +332,115 @@ fn assess(args: RunArgs) -> Result<String, springing::Error> {
         files.len(),
         dir.display(),
         started.elapsed().as_secs_f64()
+    ))
+}
+
+/// The three numbers of `--impulse X,N_S,DURATION`.
+fn impulse_of(text: &str) -> Result<(f64, f64, f64), springing::Error> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let bad = || {
+        usage(springing::FieldError::new(
+            "--impulse",
+            text,
+            "three numbers X,N_S,DURATION: position (m from the AP), impulse (N s), pulse length (s)",
+        ))
+    };
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut v = [0.0; 3];
+    for (slot, p) in v.iter_mut().zip(&parts) {
+        *slot = p.parse::<f64>().map_err(|_| bad())?;
+    }
+    Ok((v[0], v[1], v[2]))
+}
+
+/// `springing simulate`: one condition in the time domain.
+fn simulate(args: SimulateArgs) -> Result<String, springing::Error> {
+    use springing::assessment::simulation::{Excitation, Request, Simulation};
+    let SimulateArgs {
+        file,
+        condition,
+        sea_state,
+        regular,
+        amplitude,
+        impulse,
+        duration,
+        seed,
+        every,
+        out,
+    } = args;
+    let ship = Ship::from_file(&file)?;
+    let excitation = match (sea_state, regular, impulse) {
+        (Some(s), _, _) => Excitation::SeaState(s),
+        (_, Some(w), _) => Excitation::Regular {
+            omega_wave: w,
+            amplitude: amplitude.unwrap_or(f64::NAN),
+        },
+        (_, _, Some(text)) => {
+            let (x, impulse, duration) = impulse_of(&text)?;
+            Excitation::Impulse {
+                x,
+                impulse,
+                duration,
+            }
+        }
+        _ => unreachable!("clap requires one forcing"),
+    };
+    if every == 0 {
+        return Err(usage(springing::FieldError::new(
+            "--every",
+            every,
+            "a positive number of samples",
+        )));
+    }
+    let dir = out.unwrap_or_else(|| {
+        PathBuf::from("reports")
+            .join(file.file_stem().unwrap_or_default())
+            .join(format!("simulate-{condition}"))
+    });
+    let request = Request {
+        condition,
+        excitation,
+        duration,
+        seed,
+        fit: springing::assessment::simulation::memory_fit_options(),
+    };
+    let started = std::time::Instant::now();
+    let progress = |stage: &str| {
+        eprintln!(
+            "simulate: {stage} ({:.2} s)",
+            started.elapsed().as_secs_f64()
+        );
+    };
+    // Refuse bad arguments before the directory is made, and take it away
+    // again (if it was made here and is still empty) when the run fails.
+    springing::assessment::simulation::check(&ship, &request)?;
+    let existed = dir.exists();
+    check_writable(&dir)?;
+    let sim = Simulation::run(&ship, &request, &progress).inspect_err(|_| {
+        if !existed {
+            let _ = std::fs::remove_dir(&dir);
+        }
+    })?;
+    let mut stderr = std::io::stderr();
+    for w in &sim.warnings {
+        let _ = writeln!(stderr, "warning: {w}");
+    }
+    let files = report::simulate::outputs(&sim, &ship, every)?;
+    report::run::write_outputs(&dir, &files).map_err(|source| springing::Error::Write {
+        file: dir.clone(),
+        source,
+    })?;
+    Ok(format!(
+        "simulated {:.0} s of condition {condition} in {:.2} s ({} states, step {:.4} s); wrote {} files to {}\n{}",
+        sim.duration,
+        sim.timings.total,
+        sim.states,
+        sim.step,
+        files.len(),
+        dir.display(),
+        report::simulate::summary(&sim)
     ))
 }
 

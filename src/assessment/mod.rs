@@ -42,6 +42,7 @@ pub mod grid;
 pub mod plan;
 pub mod resources;
 pub mod route;
+pub mod simulation;
 pub mod statistics;
 
 pub use plan::{section_grid, Plan, SectionFrequencies, WaveGrids};

@@ -10,6 +10,7 @@ pub mod plots;
 pub mod route;
 pub mod run;
 pub mod sections;
+pub mod simulate;
 pub mod validation;
 
 use crate::conventions::{CONVENTIONS, ENGINE_VERSION};

@@ -62,6 +62,18 @@ impl<'a> ResponseModel<'a> {
         modes: &'a DryModes,
         sections: &'a HullSections,
     ) -> ResponseModel<'a> {
+        Self::with_three_d_form(ship, hull, modes, sections, Default::default())
+    }
+
+    /// The same with the 3-D factors entering the added mass in `form`
+    /// (the time domain's causal form, docs/theory.md §10.2).
+    pub fn with_three_d_form(
+        ship: &Ship,
+        hull: &Hull,
+        modes: &'a DryModes,
+        sections: &'a HullSections,
+        form: crate::strip::three_d::Form,
+    ) -> ResponseModel<'a> {
         let nodes = modes.x();
         let mut cuts: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         cuts.extend([0.5 * ship.length_pp, nodes[0], nodes[nodes.len() - 1]]);
@@ -78,7 +90,8 @@ impl<'a> ResponseModel<'a> {
             factors,
             ship.length_pp,
             ship.water,
-        );
+        )
+        .with_three_d_form(form);
         let structure = ModalStructure::new(modes, &ship.structure.damping);
         summation.material_damping = modes
             .modes
@@ -119,16 +132,26 @@ impl<'a> ResponseModel<'a> {
         let j = &self.strip.added_mass_factors;
         let w2 = c.omega_encounter * c.omega_encounter;
         let n = xi.len();
-        let correction: Vec<Complex64> = (0..n)
-            .map(|k| {
+        let correction: Vec<Complex64> = match self.strip.three_d_form() {
+            crate::strip::three_d::Form::AddedMass => (0..n)
+                .map(|k| {
+                    (0..n)
+                        .map(|l| {
+                            let s = crate::strip::three_d::pair_factor(&kinds, j, k, l);
+                            w2 * c.radiation.added_mass[(k, l)] * (1.0 - 1.0 / s) * xi[l]
+                        })
+                        .sum()
+                })
+                .collect(),
+            crate::strip::three_d::Form::InfiniteFrequency => {
+                let d = self
+                    .strip
+                    .added_mass_correction(c.omega_encounter, condition.speed);
                 (0..n)
-                    .map(|l| {
-                        let s = crate::strip::three_d::pair_factor(&kinds, j, k, l);
-                        w2 * c.radiation.added_mass[(k, l)] * (1.0 - 1.0 / s) * xi[l]
-                    })
-                    .sum()
-            })
-            .collect();
+                    .map(|k| (0..n).map(|l| w2 * d[(k, l)] * xi[l]).sum())
+                    .collect()
+            }
+        };
         let loads = self
             .summation
             .section_loads(&self.strip, &sectional, &xi, &correction);

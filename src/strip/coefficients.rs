@@ -159,6 +159,8 @@ pub struct StripModel<'a> {
     water: Water,
     /// The kind of every mode.
     kinds: Vec<ModeKind>,
+    /// Where the 3-D factors enter A.
+    three_d_form: three_d::Form,
 }
 
 impl<'a> StripModel<'a> {
@@ -203,7 +205,46 @@ impl<'a> StripModel<'a> {
             length_pp,
             water,
             kinds: modes.modes.iter().map(|m| m.kind).collect(),
+            three_d_form: three_d::Form::AddedMass,
         }
+    }
+
+    /// The same model with the 3-D factors entering A in `form`.
+    pub fn with_three_d_form(mut self, form: three_d::Form) -> StripModel<'a> {
+        self.three_d_form = form;
+        self
+    }
+
+    /// Where the 3-D factors enter A.
+    pub fn three_d_form(&self) -> three_d::Form {
+        self.three_d_form
+    }
+
+    /// A_used − A_2D at encounter frequency ω_e and speed U: the
+    /// generalized added mass the 3-D factors add (zero without them).
+    pub fn added_mass_correction(&self, omega_encounter: f64, speed: f64) -> DMatrix<f64> {
+        let (a, b) = self.table.station_values(omega_encounter.abs());
+        let plain = self.uncorrected(&a, &b, omega_encounter, speed).added_mass;
+        self.radiation_of_stations(&a, &b, omega_encounter, speed)
+            .added_mass
+            - plain
+    }
+
+    /// A and B from station values without the 3-D correction.
+    fn uncorrected(
+        &self,
+        added_mass: &[f64],
+        damping: &[f64],
+        omega_encounter: f64,
+        speed: f64,
+    ) -> GeneralizedRadiation {
+        let knots = self.sampler.knots();
+        let (sa, sb) = (
+            pchip_slopes(knots, added_mass),
+            pchip_slopes(knots, damping),
+        );
+        self.radiation_basis
+            .radiation((added_mass, &sa), (damping, &sb), omega_encounter, speed)
     }
 
     /// J_n of every mode of `modes` for a ship of length `length` with
@@ -338,13 +379,58 @@ impl<'a> StripModel<'a> {
     /// b through the Hermite basis ([`RadiationBasis`]).
     pub fn radiation(&self, omega_encounter: f64, speed: f64) -> GeneralizedRadiation {
         let (a, b) = self.table.station_values(omega_encounter.abs());
-        let knots = self.sampler.knots();
-        let (sa, sb) = (pchip_slopes(knots, &a), pchip_slopes(knots, &b));
-        let mut r = self
-            .radiation_basis
-            .radiation((&a, &sa), (&b, &sb), omega_encounter, speed);
-        three_d::apply(&mut r.added_mass, &self.kinds, &self.added_mass_factors);
+        self.radiation_of_stations(&a, &b, omega_encounter, speed)
+    }
+
+    /// A and B at encounter frequency ω_e and speed U (3-D correction
+    /// applied) from given station values a(x_s), b(x_s) — e.g. a(∞) and
+    /// b = 0 for the infinite-frequency limits of the time domain
+    /// (docs/theory.md §10.1), or values extended beyond the solved range.
+    pub fn radiation_of_stations(
+        &self,
+        added_mass: &[f64],
+        damping: &[f64],
+        omega_encounter: f64,
+        speed: f64,
+    ) -> GeneralizedRadiation {
+        let mut r = self.uncorrected(added_mass, damping, omega_encounter, speed);
+        match self.three_d_form {
+            three_d::Form::AddedMass => {
+                three_d::apply(&mut r.added_mass, &self.kinds, &self.added_mass_factors)
+            }
+            three_d::Form::InfiniteFrequency => {
+                let infinite = self.station_added_mass_infinite();
+                let zero = vec![0.0; infinite.len()];
+                let limit = self.uncorrected(&infinite, &zero, omega_encounter, speed);
+                three_d::apply_to_limit(
+                    &mut r.added_mass,
+                    &limit.added_mass,
+                    &self.kinds,
+                    &self.added_mass_factors,
+                );
+            }
+        }
         r
+    }
+
+    /// a(x_s, ω) and b(x_s, ω) at every hull station at frequency `omega`
+    /// (PCHIP in frequency; the end values outside the solved range).
+    pub fn station_values(&self, omega: f64) -> (Vec<f64>, Vec<f64>) {
+        self.table.station_values(omega)
+    }
+
+    /// a(x_s, ∞) at every hull station, kg/m.
+    pub fn station_added_mass_infinite(&self) -> Vec<f64> {
+        self.sections
+            .stations
+            .iter()
+            .map(|s| s.added_mass_infinite)
+            .collect()
+    }
+
+    /// The frequencies at which the sections were solved, rad/s, increasing.
+    pub fn section_frequencies(&self) -> &[f64] {
+        &self.sections.omega
     }
 
     /// Coefficients at wave frequency ω₀ in `condition` (without the

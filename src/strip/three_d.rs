@@ -107,3 +107,33 @@ pub fn apply(added_mass: &mut DMatrix<f64>, kinds: &[ModeKind], factors: &[f64])
         }
     }
 }
+
+/// Where the 3-D factors enter the generalized added mass (docs/theory.md
+/// §5.6, §10.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Form {
+    /// On A(ω) at every frequency: A_J = J∘A_2D(ω) (the frequency domain's
+    /// default). B is not corrected, so A_J and B are not a causal pair.
+    #[default]
+    AddedMass,
+    /// On the infinite-frequency part only: A = A_2D(ω) − A_2D^∞(ω) +
+    /// J∘A_2D^∞(ω), with A^∞(ω) = A(∞) + (U²/ω²) S the limit a → a(∞), b → 0.
+    /// The frequency-dependent part keeps the 2-D strip values, which are
+    /// causal with B (the time domain's form).
+    InfiniteFrequency,
+}
+
+/// A_kl ← A_kl + ([`pair_factor`] − 1) · L_kl: the correction of the
+/// [`Form::InfiniteFrequency`] form from the uncorrected limit `limit`.
+pub fn apply_to_limit(
+    added_mass: &mut DMatrix<f64>,
+    limit: &DMatrix<f64>,
+    kinds: &[ModeKind],
+    factors: &[f64],
+) {
+    for k in 0..added_mass.nrows() {
+        for l in 0..added_mass.ncols() {
+            added_mass[(k, l)] += (pair_factor(kinds, factors, k, l) - 1.0) * limit[(k, l)];
+        }
+    }
+}

@@ -2,6 +2,7 @@
 //! nothing on stdout on error, no panic; the JSON shape of `modes --json`.
 
 mod failures;
+mod simulate;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

@@ -1,0 +1,58 @@
+//! Regular waves (docs/theory.md §10.5): after the start-up, the steady
+//! amplitude and phase of heave, pitch, q_2 and the midship bending moment
+//! against the frequency-domain RAO of the same model, at three wave
+//! frequencies each at rest and at 14 kn, one of them at the 2-node
+//! resonance. The acceptance is 1 % and 1°; the fits are weighted by the
+//! response (§10.3), and the measured differences are below 0.1 % and 0.1°.
+//! Against the state-space model's own steady response the only difference
+//! is the hold's interpolation of the sampled cosine, (ω_e h)²/12 ≤ 2e-4.
+
+use super::{column, simulate, AT_REST, AT_SPEED};
+use springing::assessment::simulation::Excitation;
+use springing::report::simulate::phase_difference;
+
+fn check(condition: usize, omega_wave: f64) {
+    let sim = simulate(
+        condition,
+        Excitation::Regular {
+            omega_wave,
+            amplitude: 1.0,
+        },
+        Some(600.0),
+        1,
+    );
+    for name in ["heave", "pitch", "q_2", "bending_moment_midship"] {
+        let h = &sim.harmonics[column(&sim, name)];
+        let amplitude = h.simulated_amplitude / h.frequency_domain_amplitude - 1.0;
+        let phase = phase_difference(h.simulated_phase, h.frequency_domain_phase).to_degrees();
+        assert!(
+            amplitude.abs() < 1e-2 && phase.abs() < 1.0,
+            "condition {condition}, ω₀ = {omega_wave}: {name} {:+.3} %, {phase:+.2}°",
+            100.0 * amplitude
+        );
+        let own = h.simulated_amplitude / h.state_space_amplitude - 1.0;
+        let own_phase = phase_difference(h.simulated_phase, h.state_space_phase).to_degrees();
+        assert!(
+            own.abs() < 2e-4 && own_phase.abs() < 0.01,
+            "{name}: {own:e}, {own_phase}° against its own model"
+        );
+    }
+}
+
+/// At rest: below, at the rigid-body resonances (ω ≈ 0.70–0.74 rad/s)
+/// and at the wet 2-node frequency 2.072 rad/s.
+#[test]
+fn at_rest_the_steady_response_is_the_rao() {
+    for w in [0.5, 0.72, 2.072] {
+        check(AT_REST, w);
+    }
+}
+
+/// At 14 kn head seas: ω₀ = 1.128 rad/s meets the 2-node mode at
+/// ω_e = ω₀ + ω₀² U/g ≈ 2.07 rad/s.
+#[test]
+fn at_speed_the_steady_response_is_the_rao() {
+    for w in [0.5, 0.8, 1.128] {
+        check(AT_SPEED, w);
+    }
+}
