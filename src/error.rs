@@ -138,6 +138,15 @@ pub enum SectionError {
 /// Time-domain stage failure (docs/theory.md §10).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TimeDomainError {
+    /// The frequency-domain reference could not be solved.
+    #[error("the coupled frequency-domain equations are singular at the wave frequency {omega_wave:.4} rad/s, so the reference of the simulation cannot be computed (docs/theory.md §8.1)")]
+    SingularImpedance {
+        /// ω₀, rad/s.
+        omega_wave: f64,
+    },
+    /// The eigenvalues of the state matrix did not converge.
+    #[error("the eigenvalues of the Cummins state matrix did not converge, so its stability could not be checked (docs/theory.md §10.4)")]
+    Eigenvalues,
     /// a + A(∞) is not invertible.
     #[error("the mass matrix a + A(inf) of the Cummins equation is singular")]
     SingularMass,

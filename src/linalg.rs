@@ -216,6 +216,53 @@ impl RankOneImaginaryLu {
     }
 }
 
+/// The eigenvalues (real parts, imaginary parts) of a real square matrix
+/// by faer's real Schur iteration, sequential (the same bits whatever the
+/// thread count); `None` if it does not converge. (nalgebra's
+/// `complex_eigenvalues` iterates without a bound and without balancing.)
+pub fn real_eigenvalues(h: faer::MatRef<'_, f64>) -> Option<(Vec<f64>, Vec<f64>)> {
+    use faer::diag::Diag;
+    use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
+    let n = h.nrows();
+    let mut re = Diag::<f64>::zeros(n);
+    let mut im = Diag::<f64>::zeros(n);
+    let mut buffer = MemBuffer::new(evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::No,
+        Par::Seq,
+        Default::default(),
+    ));
+    evd_real(
+        h,
+        re.as_mut(),
+        im.as_mut(),
+        None,
+        None,
+        Par::Seq,
+        MemStack::new(&mut buffer),
+        Default::default(),
+    )
+    .ok()?;
+    let (re, im) = (re.column_vector(), im.column_vector());
+    Some((
+        (0..n).map(|i| re[i]).collect(),
+        (0..n).map(|i| im[i]).collect(),
+    ))
+}
+
+/// [`real_eigenvalues`] of a nalgebra matrix, as complex numbers.
+pub fn eigenvalues_of(a: &nalgebra::DMatrix<f64>) -> Option<Vec<Complex64>> {
+    let m = Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]);
+    let (re, im) = real_eigenvalues(m.as_ref())?;
+    Some(
+        re.into_iter()
+            .zip(im)
+            .map(|(r, i)| Complex64::new(r, i))
+            .collect(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -296,6 +343,27 @@ mod tests {
                     rhs[i]
                 );
             }
+        }
+    }
+
+    /// A damped oscillator's companion matrix [[0, 1], [−ω², −2ζω]] and a
+    /// real eigenvalue beside it: eigenvalues −ζω ± iω√(1 − ζ²) and −3.
+    #[test]
+    fn eigenvalues_of_a_damped_oscillator() {
+        let (w, z) = (2.0_f64, 0.05);
+        let a = nalgebra::DMatrix::from_row_slice(
+            3,
+            3,
+            &[0.0, 1.0, 0.0, -w * w, -2.0 * z * w, 0.0, 0.0, 0.0, -3.0],
+        );
+        let mut e = super::eigenvalues_of(&a).expect("converges");
+        e.sort_by(|p, q| p.im.total_cmp(&q.im));
+        let d = w * (1.0 - z * z).sqrt();
+        for (got, want) in e.iter().zip([(-z * w, -d), (-3.0, 0.0), (-z * w, d)]) {
+            assert!(
+                (got - Complex64::new(want.0, want.1)).norm() < 1e-13,
+                "{got} vs {want:?}"
+            );
         }
     }
 }

@@ -72,7 +72,7 @@ struct SimulateArgs {
     #[arg(long, requires = "amplitude", allow_hyphen_values = true)]
     regular: Option<f64>,
     /// Amplitude of the regular wave, m.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, requires = "regular", allow_hyphen_values = true)]
     amplitude: Option<f64>,
     /// A half-sine vertical force pulse: X (m from the AP), N_S (impulse,
     /// N s, positive upward) and DURATION (s), e.g. 290,5e6,0.3.
@@ -82,9 +82,9 @@ struct SimulateArgs {
     /// regular wave; 120 s for a pulse).
     #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
-    /// Seed of the random wave phases (irregular seas).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    /// Seed of the random wave phases (irregular seas only; default 1).
+    #[arg(long)]
+    seed: Option<u64>,
     /// Write every N-th sample to timeseries.csv (the statistics use all).
     #[arg(long, default_value_t = 1)]
     every: usize,
@@ -371,6 +371,21 @@ fn simulate(args: SimulateArgs) -> Result<String, springing::Error> {
         out,
     } = args;
     let ship = Ship::from_file(&file)?;
+    if seed.is_some() && sea_state.is_none() {
+        return Err(usage(springing::FieldError::new(
+            "--seed",
+            seed.unwrap_or_default(),
+            "only with --sea-state (a regular wave and a pulse have no random phases)",
+        )));
+    }
+    if amplitude.is_some() && regular.is_none() {
+        return Err(usage(springing::FieldError::new(
+            "--amplitude",
+            amplitude.unwrap_or_default(),
+            "only with --regular",
+        )));
+    }
+    let seed = seed.unwrap_or(1);
     let excitation = match (sea_state, regular, impulse) {
         (Some(s), _, _) => Excitation::SeaState(s),
         (_, Some(w), _) => Excitation::Regular {
@@ -427,11 +442,28 @@ fn simulate(args: SimulateArgs) -> Result<String, springing::Error> {
     for w in &sim.warnings {
         let _ = writeln!(stderr, "warning: {w}");
     }
-    let files = report::simulate::outputs(&sim, &ship, every)?;
-    report::run::write_outputs(&dir, &files).map_err(|source| springing::Error::Write {
-        file: dir.clone(),
-        source,
-    })?;
+    let remove_new_dir = |e| {
+        if !existed {
+            let _ = std::fs::remove_dir(&dir);
+        }
+        e
+    };
+    let files =
+        report::simulate::outputs(&sim, &ship, every).map_err(|e| remove_new_dir(e.into()))?;
+    report::run::write_outputs(&dir, &files)
+        .map_err(|source| springing::Error::Write {
+            file: dir.clone(),
+            source,
+        })
+        .map_err(remove_new_dir)?;
+    // A directory shared by earlier runs: take away the plots this run does
+    // not make (a sea state's spectrum after a regular wave), so that no
+    // file there describes another run.
+    for name in report::simulate::FILE_NAMES {
+        if !files.iter().any(|f| f.name == *name) {
+            let _ = std::fs::remove_file(dir.join(name));
+        }
+    }
     Ok(format!(
         "simulated {:.0} s of condition {condition} in {:.2} s ({} states, step {:.4} s); wrote {} files to {}\n{}",
         sim.duration,

@@ -25,18 +25,7 @@ fn complex(v: &[Complex64]) -> Value {
 /// `factors` are the J_n applied to the added mass (1 = none).
 pub fn json(ship: &Ship, modes: &DryModes, c: &ConditionCoefficients, factors: &[f64]) -> Value {
     let f = &c.frequencies;
-    let total: Vec<Value> = f
-        .iter()
-        .map(|x| {
-            let t: Vec<Complex64> = x
-                .froude_krylov
-                .iter()
-                .zip(&x.diffraction)
-                .map(|(a, b)| a + b)
-                .collect();
-            complex(&t)
-        })
-        .collect();
+    let total: Vec<Value> = f.iter().map(|x| complex(&x.excitation())).collect();
     Provenance::document(
         ship,
         json!({

@@ -137,11 +137,13 @@ pub fn simulation_json(sim: &Simulation, ship: &Ship) -> Value {
             "integration": "exact for piecewise-linear forcing (first-order hold, matrix exponential; docs/theory.md §10.4)",
             "states": sim.states,
             "load_route": "mode displacement with material damping (docs/theory.md §8.4)",
+            "three_d_correction": "causal form: the 3-D factors on the infinite-frequency added mass only (docs/theory.md §10.2); the frequency-domain values beside the simulated ones use the same form, the assessment_* values the assessment's form",
+            "transient_residual": sim.transient_residual,
         },
         "memory": {
             "modes": modes,
             "solved_frequencies": {"count": mem.solved, "from_rad_s": mem.omega[0], "to_rad_s": mem.omega[mem.solved - 1]},
-            "tail": "above the highest solved frequency b and a - a(inf) fall as (omega_c/omega)^2 at every station, to 100 omega_c; below the lowest, B - B(inf) linear to 0 at omega = 0 (docs/theory.md §10.2)",
+            "tail": "above the highest solved frequency omega_c every station's b and a - a(inf) fall as (omega_c/omega)^p, p its own log-log slope at omega_c clamped to [1, 8], to 100 omega_c; below the lowest, B - B(inf) linear to 0 at omega = 0 (docs/theory.md §10.2)",
             "fitted_up_to_rad_s": m.fit_top,
             "orders": m.fits.iter().map(|f| f.order).collect::<Vec<_>>(),
             "converged": m.fits.iter().map(|f| f.converged).collect::<Vec<_>>(),
@@ -160,7 +162,7 @@ pub fn simulation_json(sim: &Simulation, ship: &Ship) -> Value {
             "speed_restoring_N_m": matrix(&mem.speed_restoring),
         },
         "wet_modes_zero_speed": sim.wet_modes.iter().map(|w| json!({
-            "mode": w.kind.label(), "omega_rad_s": w.omega, "frequency_hz": w.frequency_hz,
+            "mode": mode_name(w.kind), "omega_rad_s": w.omega, "frequency_hz": w.frequency_hz,
         })).collect::<Vec<_>>(),
         "statistics": sim.statistics,
         "fatigue": sim.fatigue,
@@ -324,10 +326,7 @@ fn spectrum_svg(sim: &Simulation) -> Result<Option<String>, PlotError> {
         .filter(|w| w.kind.is_flexible() && w.omega < top)
         .map(|w| Marker {
             x: w.omega,
-            label: match w.kind {
-                ModeKind::VerticalBending { order } => format!("{order}-node"),
-                other => other.label().to_string(),
-            },
+            label: mode_name(w.kind),
         })
         .collect();
     let panel = Panel {
@@ -498,6 +497,16 @@ fn memory_fit_svg(sim: &Simulation) -> Result<String, PlotError> {
     svg(&panels, n.div_ceil(2), 2)
 }
 
+/// Every file `springing simulate` can write.
+pub const FILE_NAMES: &[&str] = &[
+    "timeseries.csv",
+    "simulation.json",
+    "timeseries.svg",
+    "retardation.svg",
+    "memory_fit.svg",
+    "spectrum.svg",
+];
+
 /// Every output file of `sim`: the CSV (every `every`-th sample), the JSON
 /// and the plots.
 pub fn outputs(sim: &Simulation, ship: &Ship, every: usize) -> Result<Vec<OutputFile>, PlotError> {
@@ -603,5 +612,13 @@ pub fn phase_difference(a: f64, b: f64) -> f64 {
         d - 2.0 * std::f64::consts::PI
     } else {
         d
+    }
+}
+
+/// "heave", "pitch" or "n-node".
+fn mode_name(kind: ModeKind) -> String {
+    match kind {
+        ModeKind::VerticalBending { order } => format!("{order}-node"),
+        other => other.label().to_string(),
     }
 }

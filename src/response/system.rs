@@ -64,9 +64,26 @@ impl ModalStructure {
         c: &FrequencyCoefficients,
         restoring: &DMatrix<f64>,
     ) -> DMatrix<Complex64> {
+        self.impedance_at(
+            c.omega_encounter,
+            &c.radiation.added_mass,
+            &c.radiation.damping,
+            restoring,
+        )
+    }
+
+    /// Z(ω) = −ω²(a + A) + iω(B_s + B) + K + C for given A, B and C at
+    /// encounter frequency ω (docs/theory.md §8.1).
+    pub fn impedance_at(
+        &self,
+        omega: f64,
+        added_mass: &DMatrix<f64>,
+        damping: &DMatrix<f64>,
+        restoring: &DMatrix<f64>,
+    ) -> DMatrix<Complex64> {
         let n = self.modes();
-        let w = c.omega_encounter;
-        let (a, b) = (&c.radiation.added_mass, &c.radiation.damping);
+        let w = omega;
+        let (a, b) = (added_mass, damping);
         DMatrix::from_fn(n, n, |k, l| {
             let (mass, damp, stiff) = if k == l {
                 (
@@ -93,13 +110,7 @@ impl ModalStructure {
         restoring: &DMatrix<f64>,
     ) -> Option<Vec<Complex64>> {
         let z = self.impedance(c, restoring);
-        let e = DVector::from_iterator(
-            self.modes(),
-            c.froude_krylov
-                .iter()
-                .zip(&c.diffraction)
-                .map(|(f, d)| f + d),
-        );
+        let e = DVector::from_vec(c.excitation());
         let xi = z.lu().solve(&e)?;
         let out: Vec<Complex64> = xi.iter().copied().collect();
         out.iter()

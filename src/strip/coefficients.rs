@@ -81,6 +81,17 @@ pub struct FrequencyCoefficients {
     pub diffraction: Vec<Complex64>,
 }
 
+impl FrequencyCoefficients {
+    /// E_k = E_k^FK + E_k^D per unit wave amplitude (docs/theory.md §6).
+    pub fn excitation(&self) -> Vec<Complex64> {
+        self.froude_krylov
+            .iter()
+            .zip(&self.diffraction)
+            .map(|(f, d)| f + d)
+            .collect()
+    }
+}
+
 /// Everything for one condition.
 #[derive(Debug, Clone)]
 pub struct ConditionCoefficients {

@@ -123,7 +123,9 @@ pub fn decay_modes(x: &[f64], step: f64, max_modes: usize) -> Vec<DecayMode> {
         return Vec::new();
     };
     let pencil = pinv * v2;
-    let z: Vec<Complex64> = pencil.complex_eigenvalues().iter().copied().collect();
+    let Some(z) = crate::linalg::eigenvalues_of(&pencil) else {
+        return Vec::new();
+    };
     // Amplitudes by least squares on the first samples.
     let used = n.min(4 * m + 50);
     let a = DMatrix::from_fn(used, z.len(), |i, j| z[j].powu(i as u32));

@@ -183,7 +183,6 @@
 
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
 use faer::linalg::qr::no_pivoting::factor::{
     qr_in_place, qr_in_place_scratch, recommended_block_size,
 };
@@ -1051,35 +1050,10 @@ fn balance(h: &mut Mat<f64>) {
     }
 }
 
-/// The eigenvalues (real parts, imaginary parts) of a real matrix, by
-/// faer's sequential real Schur iteration; `None` if it does not converge.
+/// The eigenvalues (real parts, imaginary parts) of a real matrix
+/// ([`crate::linalg::real_eigenvalues`]).
 fn eigenvalues(h: &Mat<f64>) -> Option<(Vec<f64>, Vec<f64>)> {
-    let n = h.nrows();
-    let mut re = Diag::<f64>::zeros(n);
-    let mut im = Diag::<f64>::zeros(n);
-    let mut buffer = MemBuffer::new(evd_scratch::<f64>(
-        n,
-        ComputeEigenvectors::No,
-        ComputeEigenvectors::No,
-        Par::Seq,
-        Default::default(),
-    ));
-    evd_real(
-        h.as_ref(),
-        re.as_mut(),
-        im.as_mut(),
-        None,
-        None,
-        Par::Seq,
-        MemStack::new(&mut buffer),
-        Default::default(),
-    )
-    .ok()?;
-    let (re, im) = (re.column_vector(), im.column_vector());
-    Some((
-        (0..n).map(|i| re[i]).collect(),
-        (0..n).map(|i| im[i]).collect(),
-    ))
+    crate::linalg::real_eigenvalues(h.as_ref())
 }
 
 /// The poles from the eigenvalues of a real matrix: a pair by its member

@@ -27,10 +27,10 @@
 //! so that at every ω the time-domain impedance equals the frequency-domain
 //! Z(ω) of §8.1 exactly. [`RadiationMemory`] samples 𝒦̂ on the solved
 //! section frequencies and on a stated tail beyond them (§10.2): above the
-//! highest solved frequency ω_c every station's b falls as (ω_c/ω)² and
-//! a − a(∞) as (ω_c/ω)², the leading behaviour of the transform of any
-//! kernel with finite 𝒦(0⁺) and 𝒦'(0⁺); below the lowest, B − B∞ is taken
-//! linear to zero at ω = 0.
+//! highest solved frequency ω_c every station's b and a − a(∞) fall as
+//! (ω_c/ω)^p, p the station's own log-log slope at ω_c clamped to
+//! [`TAIL_EXPONENTS`] (continuous with a continuous slope there); below the
+//! lowest, B − B∞ is taken linear to zero at ω = 0.
 //!
 //! [`Retardation`] is the cosine transform 𝒦(t) = (2/π) ∫₀^∞ [B(ω) − B∞]
 //! cos ωt dω of those samples (exact for the piecewise-linear
@@ -102,7 +102,8 @@ impl RadiationMemory {
                 (r.added_mass, r.damping, lim.added_mass)
             })
             .collect();
-        // A^∞(ω) = P + S/ω² from ω = 1 and ω = 2: P = (4 A₂ − A₁)/3, S = 4 (A₁ − A₂)/3.
+        // A^∞(ω) = P + Q/ω² from ω = 1 and ω = 2: P = (4 A₂ − A₁)/3 = A(∞),
+        // Q = 4 (A₁ − A₂)/3 = U² S, so C_U = −Q = 4 (A₂ − A₁)/3.
         let one = strip.radiation_of_stations(&infinite, &zero, 1.0, speed);
         let two = strip.radiation_of_stations(&infinite, &zero, 2.0, speed);
         let added_mass_infinite = (&two.added_mass * 4.0 - &one.added_mass) / 3.0;

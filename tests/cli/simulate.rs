@@ -100,6 +100,34 @@ fn bad_arguments_are_refused_before_anything_is_written() {
             vec!["--condition", "0", "--sea-state", "0", "--duration", "-5"],
             "--duration",
         ),
+        (
+            vec![
+                "--condition",
+                "0",
+                "--impulse",
+                "280,1e7,60",
+                "--duration",
+                "100",
+            ],
+            "--duration = 100",
+        ),
+        (
+            vec![
+                "--condition",
+                "0",
+                "--regular",
+                "1",
+                "--amplitude",
+                "1",
+                "--seed",
+                "3",
+            ],
+            "--seed = 3",
+        ),
+        (
+            vec!["--condition", "0", "--sea-state", "0", "--amplitude", "1"],
+            "--amplitude = 1",
+        ),
     ] {
         let out = out_dir("bad");
         let mut all = vec!["simulate", ship.as_str()];

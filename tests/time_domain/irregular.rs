@@ -10,13 +10,16 @@ fn three_hours(seed: u64) -> Simulation {
 }
 
 /// Five seeds: the midship VBM's RMS within 3 % of the spectral value for
-/// each (a 3-h record of a process this narrow-banded has only ≈ 150
-/// independent cycles, so a few per cent is the statistical scatter:
-/// measured −0.4, −0.8, +0.1, −1.0, −3.0 %) and within 1.5 % on average;
-/// the Dirlik damage of the frequency domain lies within the five
-/// rainflow damages' range and within two of their standard deviations of
-/// their mean (measured: Dirlik 1.570e-4, rainflow 1.40–1.60e-4, mean
-/// 1.502e-4, s = 0.08e-4).
+/// each and within 1.5 % on average (measured −0.19, −0.63, +0.26, −0.82,
+/// −2.75 %: the components outnumber the record's Fourier lines, several
+/// share a line and interfere, so the record's RMS scatters about the
+/// process RMS Σ a²|H|²/2 by the seed); the components' own RMS, which
+/// does not depend on the phases, within 0.5 % of the spectral value (the
+/// discretisation of the spectrum into components; measured −0.16 %); the
+/// Dirlik damage of the frequency domain within the five rainflow damages'
+/// range and within two of their standard deviations of their mean
+/// (measured: Dirlik 1.571e-4, rainflow 1.41–1.61e-4, mean 1.514e-4,
+/// s = 0.08e-4).
 #[test]
 fn rms_and_rainflow_damage_agree_with_the_spectral_values() {
     let runs: Vec<Simulation> = (1..=5).map(three_hours).collect();
@@ -27,6 +30,18 @@ fn rms_and_rainflow_damage_agree_with_the_spectral_values() {
         let spectral = s.spectral_rms.expect("an irregular sea has a spectral RMS");
         let d = s.simulated.rms / spectral - 1.0;
         assert!(d.abs() < 3e-2, "seed {}: RMS {:+.2} %", sim.seed, 100.0 * d);
+        let process = s.process_rms.expect("an irregular sea has a process RMS") / spectral - 1.0;
+        assert!(
+            process.abs() < 5e-3,
+            "components' RMS {:+.2} % of the spectral",
+            100.0 * process
+        );
+        let transient = sim.transient_residual.expect("a periodic record");
+        assert!(
+            transient < 1e-3,
+            "seed {}: start-up transient {transient:e}",
+            sim.seed
+        );
         deviations.push(d);
     }
     let mean = deviations.iter().sum::<f64>() / 5.0;

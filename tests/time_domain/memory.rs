@@ -81,13 +81,19 @@ fn ogilvie_rebuilds_the_added_mass_of_a_causal_kernel() {
 /// The 1000-footer at rest and at 14 kn: every pair's fit within 2 % of
 /// its diagonals' largest |𝒦̂| (the acceptance of §10.3), the diagonal
 /// pairs within 2 % of their own largest, the fitted memory passive to
-/// 2e-3 of max |𝒦̂|, the Cummins system stable, and the state-space model's
-/// impedance within 1e-3 of the frequency domain's on the solved
-/// frequencies. Ogilvie's residual is reported for every pair; at rest it
-/// is the causality of the strip coefficients themselves (measured 2.4–2.7
-/// % on the diagonal, from the 2-D sections' logarithmic low-frequency
-/// added mass that the linear-to-zero extension below the lowest frequency
-/// cannot follow), held here to 4 % on the diagonal.
+/// 2e-3 of max |𝒦̂| (measured −1.0e-3 and −0.7e-3), the Cummins system
+/// stable, and the state-space model's impedance within 1e-3 of the
+/// frequency domain's up to 1.5 × the highest wet frequency (measured
+/// 3–4e-4). Ogilvie's residual is reported for every pair; at rest it is
+/// the causality of the strip coefficients themselves (measured 2.4–2.7 %
+/// on the diagonal, from the 2-D sections' logarithmic low-frequency added
+/// mass that the linear-to-zero extension below the lowest frequency
+/// cannot follow), held here to 4 % on the diagonal. At speed the
+/// residual of the flexible pairs is of order 1 (measured 0.5–1.0): B(ω) −
+/// B∞ grows as U²/ω² towards ω = 0 (§10.2), which no causal kernel with a
+/// finite transform reproduces, and the rebuilt A is dominated by the
+/// extension below the lowest frequency; the heave pair, whose speed terms
+/// are small, stays at 2.7 % (held to 4 %).
 #[test]
 fn the_ships_memory_is_fitted_passive_and_nearly_causal() {
     for condition in [AT_REST, AT_SPEED] {
@@ -128,14 +134,13 @@ fn the_ships_memory_is_fitted_passive_and_nearly_causal() {
             "condition {condition}: impedance {:e}",
             m.impedance_error
         );
-        if condition == AT_REST {
-            for k in 0..n {
-                assert!(
-                    m.ogilvie.relative[(k, k)] < 4e-2,
-                    "Ogilvie ({k},{k}) {:e}",
-                    m.ogilvie.relative[(k, k)]
-                );
-            }
+        let causal = if condition == AT_REST { n } else { 1 };
+        for k in 0..causal {
+            assert!(
+                m.ogilvie.relative[(k, k)] < 4e-2,
+                "condition {condition}: Ogilvie ({k},{k}) {:e}",
+                m.ogilvie.relative[(k, k)]
+            );
         }
     }
 }

@@ -21,6 +21,12 @@ fn check(condition: usize, omega_wave: f64) {
         Some(600.0),
         1,
     );
+    let transient = sim.transient_residual.expect("600 s hold two windows");
+    assert!(
+        transient < 1e-3,
+        "ω₀ = {omega_wave}: steady state not reached, {transient:e}"
+    );
+    assert!(sim.warnings.is_empty(), "{:?}", sim.warnings);
     for name in ["heave", "pitch", "q_2", "bending_moment_midship"] {
         let h = &sim.harmonics[column(&sim, name)];
         let amplitude = h.simulated_amplitude / h.frequency_domain_amplitude - 1.0;
