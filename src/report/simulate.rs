@@ -112,13 +112,7 @@ pub fn simulation_json(sim: &Simulation, ship: &Ship) -> Value {
         } => json!({"kind": "impulse", "x": x, "impulse": impulse, "duration": duration,
             "shape": "half sine, positive upward"}),
     };
-    let modes: Vec<String> = sim
-        .outputs
-        .outputs
-        .iter()
-        .filter(|o| o.name == "heave" || o.name == "pitch" || o.name.starts_with("q_"))
-        .map(|o| o.name.clone())
-        .collect();
+    let modes = sim.outputs.mode_names();
     let body = json!({
         "command": "simulate",
         "condition": {
@@ -355,13 +349,7 @@ fn spectrum_svg(sim: &Simulation) -> Result<Option<String>, PlotError> {
 fn retardation_svg(sim: &Simulation) -> Result<String, PlotError> {
     let m = &sim.memory;
     let r = &m.retardation;
-    let names: Vec<String> = sim
-        .outputs
-        .outputs
-        .iter()
-        .filter(|o| o.name == "heave" || o.name == "pitch" || o.name.starts_with("q_"))
-        .map(|o| o.name.clone())
-        .collect();
+    let names = sim.outputs.mode_names();
     let n = m.memory.modes();
     let end = 60.0_f64.min(r.time[r.time.len() - 1]);
     let peak_of = |k: usize, l: usize| r.kernel.iter().map(|v| v[(k, l)].abs()).fold(0.0, f64::max);

@@ -178,6 +178,16 @@ impl Outputs {
     }
 
     /// The output matrix H (outputs × states) of a state [ξ, ξ̇, memory…]
+    /// The names of the generalized coordinates in mode order: heave,
+    /// pitch, q_2, q_3, …
+    pub fn mode_names(&self) -> Vec<String> {
+        self.outputs
+            .iter()
+            .filter(|o| o.name == "heave" || o.name == "pitch" || o.name.starts_with("q_"))
+            .map(|o| o.name.clone())
+            .collect()
+    }
+
     /// with `states` states.
     pub fn matrix(&self, states: usize) -> DMatrix<f64> {
         let n = self.outputs.first().map_or(0, |o| o.displacement.len());
