@@ -155,6 +155,24 @@ impl Outputs {
         if let Some(f) = fatigue {
             for loc in &f.locations {
                 let cut = cut_near(loc.x);
+                if cut != mid {
+                    // The loads at the location's own cut.
+                    let column = column_name(&loc.name);
+                    let (d, v) = modal(&summation.modal_moment[cut], 1.0);
+                    outputs.push(Output {
+                        name: format!("bending_moment_{column}"),
+                        unit: "N m",
+                        displacement: d,
+                        velocity: v,
+                    });
+                    let (d, v) = modal(&summation.modal_shear[cut], 1.0);
+                    outputs.push(Output {
+                        name: format!("shear_{column}"),
+                        unit: "N",
+                        displacement: d,
+                        velocity: v,
+                    });
+                }
                 let scale = f.stress_concentration / loc.section_modulus / 1e6;
                 let (d, v) = modal(&summation.modal_moment[cut], scale);
                 stresses.push(StressOutput {

@@ -62,3 +62,53 @@ fn at_speed_the_steady_response_is_the_rao() {
         check(AT_SPEED, w);
     }
 }
+
+/// A second fatigue location (x = 0.7 L from the AP) adds its own moment,
+/// shear and stress columns, and their steady amplitudes are the
+/// frequency-domain RAOs there; the location's stress is its moment over
+/// its section modulus (a different modulus from midship's).
+#[test]
+fn a_second_fatigue_location_has_its_own_loads() {
+    let path =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("ships/great-lakes-1000ft.toml");
+    let text = std::fs::read_to_string(&path).expect("the shipped file");
+    let extra = "\n[[fatigue.location]]\nname = \"hatch 12\"\nx = 213.4\nsection_modulus = 25.0\n";
+    let at = text.find("[fatigue.sn_curve]").expect("an S-N curve");
+    let text = format!(
+        "{}{}{}",
+        &text[..at],
+        extra.trim_start(),
+        &format!("\n{}", &text[at..])
+    );
+    let ship =
+        springing::ship::Ship::from_toml(&text, &path).expect("valid with a second location");
+    let request = springing::assessment::simulation::Request {
+        condition: AT_SPEED,
+        excitation: Excitation::Regular {
+            omega_wave: 1.128,
+            amplitude: 1.0,
+        },
+        duration: Some(600.0),
+        seed: 1,
+        fit: springing::assessment::simulation::memory_fit_options(),
+    };
+    let sim =
+        springing::assessment::simulation::Simulation::run(&ship, &request, &|_| {}).expect("runs");
+    let m = column(&sim, "bending_moment_hatch_12");
+    let _ = column(&sim, "shear_hatch_12");
+    let s = column(&sim, "stress_hatch_12");
+    for i in [m, s] {
+        let h = &sim.harmonics[i];
+        let d = h.simulated_amplitude / h.frequency_domain_amplitude - 1.0;
+        assert!(d.abs() < 1e-2, "{}: {:+.3} %", h.name, 100.0 * d);
+    }
+    let ratio = sim.harmonics[s].simulated_amplitude * 1e6 / sim.harmonics[m].simulated_amplitude;
+    assert!(
+        (ratio * 25.0 - 1.0).abs() < 1e-9,
+        "stress / moment = {ratio:e} 1/m³"
+    );
+    assert_ne!(
+        sim.series[m],
+        sim.series[column(&sim, "bending_moment_midship")]
+    );
+}
