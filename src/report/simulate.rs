@@ -542,9 +542,17 @@ pub fn summary(sim: &Simulation) -> String {
         if let Some(fd) = r.spectral_rms {
             let _ = write!(
                 s,
-                "   frequency domain rms {fd:.4e} ({:+.2} %)",
+                "   frequency domain rms {fd:.4e} ({:+.2} %",
                 100.0 * (r.simulated.rms / fd - 1.0)
             );
+            if let Some(scatter) = r.rms_scatter {
+                let _ = write!(
+                    s,
+                    "; a record this long scatters by ±{:.1} %",
+                    100.0 * scatter
+                );
+            }
+            s.push(')');
         }
         s.push('\n');
     }

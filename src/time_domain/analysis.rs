@@ -225,9 +225,55 @@ pub fn band_spectrum_of_pseudo(
     variance.iter().map(|v| v / width).collect()
 }
 
+/// The standard deviation, relative, of the RMS of a record of length
+/// `duration` (s) of a Gaussian process with the pseudo-spectra `spectra`
+/// (each: ω₀, |ω_e|, density per unit ω₀): with independent Gaussian
+/// amplitudes on the record's Fourier lines of width Δω = 2π/T, line j
+/// carries an exponentially distributed variance of mean p_j, so
+/// std(σ̂²)/σ² = √(Σ p_j²)/Σ p_j and the RMS's is half of it. The p_j come
+/// from bands of [`SCATTER_LINES_PER_BAND`] lines, p_j = P_band / L.
+pub fn rms_scatter(spectra: &[(&[f64], &[f64], &[f64])], duration: f64, top: f64) -> f64 {
+    let lines = SCATTER_LINES_PER_BAND as f64;
+    let width = lines * 2.0 * std::f64::consts::PI / duration;
+    let mut bands = vec![0.0; band_count(width, top)];
+    for (omega_wave, encounter, density) in spectra {
+        for (b, v) in band_spectrum_of_pseudo(omega_wave, encounter, density, width, top)
+            .iter()
+            .enumerate()
+        {
+            bands[b] += v * width;
+        }
+    }
+    let total: f64 = bands.iter().sum();
+    let squares: f64 = bands.iter().map(|p| p * p / lines).sum();
+    if total > 0.0 {
+        0.5 * squares.sqrt() / total
+    } else {
+        0.0
+    }
+}
+
+/// Fourier lines per band of [`rms_scatter`].
+pub const SCATTER_LINES_PER_BAND: usize = 8;
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A flat spectrum over 800 Fourier lines: 1/(2√800) of the RMS.
+    #[test]
+    fn the_rms_scatter_of_a_flat_band() {
+        let duration = 1000.0;
+        let line = 2.0 * std::f64::consts::PI / duration;
+        let (lo, hi) = (1.0, 1.0 + 800.0 * line);
+        let w: Vec<f64> = (0..=4000)
+            .map(|i| lo + (hi - lo) * i as f64 / 4000.0)
+            .collect();
+        let density = vec![1.0; w.len()];
+        let s = rms_scatter(&[(&w, &w, &density)], duration, 7.0);
+        let expected = 0.5 / 800.0_f64.sqrt();
+        assert!((s / expected - 1.0).abs() < 2e-2, "{s} vs {expected}");
+    }
 
     /// Two damped oscillations and a slow exponential: the pencil finds
     /// both frequencies and damping ratios to 1e-8 (noise-free data).

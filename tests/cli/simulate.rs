@@ -70,6 +70,27 @@ fn a_regular_wave_run_writes_its_files() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// A ship file without conditions is refused with the reason.
+#[test]
+fn a_file_without_conditions_is_refused() {
+    let out = out_dir("none");
+    let o = springing(&[
+        "simulate",
+        &ship_path("wigley.toml"),
+        "--condition",
+        "0",
+        "--regular",
+        "1",
+        "--amplitude",
+        "1",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("it has no [[condition]]"));
+    assert!(!out.exists());
+}
+
 /// Bad arguments: a clear message naming the flag and the value, a
 /// non-zero exit, nothing written.
 #[test]

@@ -30,6 +30,14 @@ fn rms_and_rainflow_damage_agree_with_the_spectral_values() {
         let spectral = s.spectral_rms.expect("an irregular sea has a spectral RMS");
         let d = s.simulated.rms / spectral - 1.0;
         assert!(d.abs() < 3e-2, "seed {}: RMS {:+.2} %", sim.seed, 100.0 * d);
+        // The Gaussian scatter of a 3-h record's RMS (≈ 4.3 % here, the
+        // 2-node band being narrow) bounds the deviation at 3σ as well.
+        let scatter = s.rms_scatter.expect("an irregular sea has a scatter");
+        assert!(
+            d.abs() < 3.0 * scatter,
+            "seed {}: {d:e} against 1σ {scatter:e}",
+            sim.seed
+        );
         let process = s.process_rms.expect("an irregular sea has a process RMS") / spectral - 1.0;
         assert!(
             process.abs() < 5e-3,

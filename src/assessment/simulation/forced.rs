@@ -7,6 +7,7 @@ use crate::response::model::ResponseModel;
 use crate::seas::spectrum::{spreading, WaveSpectrum};
 use crate::seas::statistics::{DirectionalSpectrum, ResponseSpectrum};
 use crate::ship::{Condition, Ship};
+use crate::time_domain::analysis::rms_scatter;
 use crate::time_domain::forcing::{self, fast_length, Forcing, SplitMix64, WaveComponent};
 use crate::time_domain::outputs::Outputs;
 use num_complex::Complex64;
@@ -27,6 +28,8 @@ pub(super) struct ReferenceOutput {
     pub(super) process_rms: f64,
     pub(super) zero_crossing_period: f64,
     pub(super) assessment_rms: f64,
+    /// 1σ of the RMS of a Gaussian sea's record of this length, relative.
+    pub(super) rms_scatter: f64,
 }
 
 /// The frequency-domain solution of an irregular sea on its wave grids.
@@ -336,6 +339,15 @@ fn irregular(
                 let spectrum = ResponseSpectrum { directions };
                 let moments = spectrum.moments();
                 let stats = crate::seas::statistics::Statistics::from_moments(moments, duration);
+                let scatter = rms_scatter(
+                    &spectrum
+                        .directions
+                        .iter()
+                        .map(|d| (&d.omega_wave[..], &d.encounter[..], &d.density[..]))
+                        .collect::<Vec<_>>(),
+                    duration,
+                    top_encounter,
+                );
                 ReferenceOutput {
                     spectrum,
                     moments,
@@ -343,6 +355,7 @@ fn irregular(
                     process_rms: process.sqrt(),
                     zero_crossing_period: stats.zero_crossing_period,
                     assessment_rms: assessment.max(0.0).sqrt(),
+                    rms_scatter: scatter,
                 }
             })
             .collect(),

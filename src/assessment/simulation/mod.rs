@@ -327,6 +327,7 @@ impl Simulation {
                     process_rms: fd.map(|r| r.process_rms),
                     spectral_zero_crossing_period: fd.map(|r| r.zero_crossing_period),
                     assessment_spectral_rms: fd.map(|r| r.assessment_rms),
+                    rms_scatter: fd.map(|r| r.rms_scatter),
                 }
             })
             .collect();

@@ -51,13 +51,20 @@ fn usage(field: &str, value: impl std::fmt::Display, expected: &str) -> Error {
 /// The request checked against `ship` (what [`super::Simulation::run`] refuses
 /// first, so that a command line can refuse before it writes anything).
 pub fn check(ship: &Ship, request: &Request) -> Result<(), Error> {
+    if ship.conditions.is_empty() {
+        return Err(usage(
+            "--condition",
+            request.condition,
+            "a condition of the file, but it has no [[condition]] (speed_knots, heading_deg; docs/ship-format.md)",
+        ));
+    }
     if request.condition >= ship.conditions.len() {
         return Err(usage(
             "--condition",
             request.condition,
             &format!(
                 "a condition number of the file, 0 … {} ({} conditions)",
-                ship.conditions.len().saturating_sub(1),
+                ship.conditions.len() - 1,
                 ship.conditions.len()
             ),
         ));

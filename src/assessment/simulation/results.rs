@@ -18,6 +18,11 @@ pub struct OutputResult {
     /// Irregular sea: the RMS the simulated components have in the
     /// frequency domain, √(Σ|H_j|² a_j²/2).
     pub process_rms: Option<f64>,
+    /// Irregular sea: one standard deviation, relative, of the RMS of a
+    /// record of this length of a Gaussian sea with the frequency-domain
+    /// spectrum (docs/theory.md §10.7): the scatter to expect of
+    /// `simulated.rms` about `spectral_rms`.
+    pub rms_scatter: Option<f64>,
     /// Irregular sea: T_z = 2π √(m₀/m₂) of the frequency domain, s.
     pub spectral_zero_crossing_period: Option<f64>,
     /// Irregular sea: the spectral RMS with the assessment's form of the
