@@ -134,18 +134,6 @@ impl RadiationMemory {
         self.added_mass_infinite.nrows()
     }
 
-    /// 𝒦̂(ω_j) = [B(ω_j) − B∞] + iω_j [A(ω_j) − A^∞(ω_j)] of sample `j`.
-    pub fn kernel(&self, j: usize) -> DMatrix<Complex64> {
-        let w = self.omega[j];
-        let n = self.modes();
-        DMatrix::from_fn(n, n, |k, l| {
-            Complex64::new(
-                self.damping[j][(k, l)] - self.damping_infinite[(k, l)],
-                w * (self.added_mass[j][(k, l)] - self.added_mass_limit[j][(k, l)]),
-            )
-        })
-    }
-
     /// 𝒦̂_kl at every sample.
     pub fn kernel_of_pair(&self, k: usize, l: usize) -> Vec<Complex64> {
         (0..self.omega.len())
@@ -156,17 +144,6 @@ impl RadiationMemory {
                 )
             })
             .collect()
-    }
-
-    /// The largest |𝒦̂_kl| over the samples, per pair.
-    pub fn kernel_scale(&self) -> DMatrix<f64> {
-        let n = self.modes();
-        DMatrix::from_fn(n, n, |k, l| {
-            self.kernel_of_pair(k, l)
-                .iter()
-                .map(|v| v.norm())
-                .fold(0.0, f64::max)
-        })
     }
 
     /// The time grid of [`Retardation`]: steps of π/(10 ω_c) up to ten

@@ -135,43 +135,35 @@ impl Outputs {
                     .collect(),
             )
         };
+        // The bending moment and shear at cut `cut`, named by `place`.
+        let loads = |cut: usize, place: &str| -> [Output; 2] {
+            let (d, v) = modal(&summation.modal_moment[cut], 1.0);
+            let (ds, vs) = modal(&summation.modal_shear[cut], 1.0);
+            [
+                Output {
+                    name: format!("bending_moment_{place}"),
+                    unit: "N m",
+                    displacement: d,
+                    velocity: v,
+                },
+                Output {
+                    name: format!("shear_{place}"),
+                    unit: "N",
+                    displacement: ds,
+                    velocity: vs,
+                },
+            ]
+        };
         let mid = cut_near(midship);
-        let (d, v) = modal(&summation.modal_moment[mid], 1.0);
         let bending_moment_midship = outputs.len();
-        outputs.push(Output {
-            name: "bending_moment_midship".into(),
-            unit: "N m",
-            displacement: d,
-            velocity: v,
-        });
-        let (d, v) = modal(&summation.modal_shear[mid], 1.0);
-        outputs.push(Output {
-            name: "shear_midship".into(),
-            unit: "N",
-            displacement: d,
-            velocity: v,
-        });
+        outputs.extend(loads(mid, "midship"));
         let mut stresses = Vec::new();
         if let Some(f) = fatigue {
             for loc in &f.locations {
                 let cut = cut_near(loc.x);
                 if cut != mid {
                     // The loads at the location's own cut.
-                    let column = column_name(&loc.name);
-                    let (d, v) = modal(&summation.modal_moment[cut], 1.0);
-                    outputs.push(Output {
-                        name: format!("bending_moment_{column}"),
-                        unit: "N m",
-                        displacement: d,
-                        velocity: v,
-                    });
-                    let (d, v) = modal(&summation.modal_shear[cut], 1.0);
-                    outputs.push(Output {
-                        name: format!("shear_{column}"),
-                        unit: "N",
-                        displacement: d,
-                        velocity: v,
-                    });
+                    outputs.extend(loads(cut, &column_name(&loc.name)));
                 }
                 let scale = f.stress_concentration / loc.section_modulus / 1e6;
                 let (d, v) = modal(&summation.modal_moment[cut], scale);
@@ -195,7 +187,6 @@ impl Outputs {
         }
     }
 
-    /// The output matrix H (outputs × states) of a state [ξ, ξ̇, memory…]
     /// The names of the generalized coordinates in mode order: heave,
     /// pitch, q_2, q_3, …
     pub fn mode_names(&self) -> Vec<String> {
@@ -206,6 +197,7 @@ impl Outputs {
             .collect()
     }
 
+    /// The output matrix H (outputs × states) of a state [ξ, ξ̇, memory…]
     /// with `states` states.
     pub fn matrix(&self, states: usize) -> DMatrix<f64> {
         let n = self.outputs.first().map_or(0, |o| o.displacement.len());

@@ -7,6 +7,7 @@ use crate::response::model::ResponseModel;
 use crate::seas::spectrum::{spreading, WaveSpectrum};
 use crate::seas::statistics::{DirectionalSpectrum, ResponseSpectrum};
 use crate::ship::{Condition, Ship};
+use crate::strip::coefficients::FrequencyCoefficients;
 use crate::time_domain::analysis::rms_scatter;
 use crate::time_domain::forcing::{self, fast_length, Forcing, SplitMix64, WaveComponent};
 use crate::time_domain::outputs::Outputs;
@@ -86,11 +87,12 @@ impl Forced {
                 let step = duration / steps as f64;
                 let c = model.strip.frequency(condition, omega_wave);
                 let e = c.excitation();
-                let solve = |m: &ResponseModel| {
-                    let c = m.strip.frequency(condition, omega_wave);
+                // Every output's transfer function of model `m` with its
+                // coefficients `c` at ω₀.
+                let solve = |m: &ResponseModel, c: &FrequencyCoefficients| {
                     let xi = m
                         .structure
-                        .solve(&c, &m.strip.restoring)
+                        .solve(c, &m.strip.restoring)
                         .ok_or(TimeDomainError::SingularImpedance { omega_wave })?;
                     Ok::<_, TimeDomainError>(
                         outputs
@@ -101,8 +103,8 @@ impl Forced {
                     )
                 };
                 let we = c.omega_encounter;
-                let transfer = solve(model)?;
-                let assessment = solve(assessed)?;
+                let transfer = solve(model, &c)?;
+                let assessment = solve(assessed, &assessed.strip.frequency(condition, omega_wave))?;
                 let mut warnings = Vec::new();
                 let periods = duration * we.abs() / (2.0 * std::f64::consts::PI);
                 if periods < 2.0 * HARMONIC_PERIODS as f64 {
