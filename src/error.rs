@@ -106,6 +106,10 @@ pub enum BeamError {
         /// What went wrong.
         reason: String,
     },
+    /// A value of the lateral (horizontal bending and torsion) beam data is
+    /// invalid (`beam::lateral::LateralProperties::validate`).
+    #[error("lateral beam properties: {0}")]
+    InvalidProperties(FieldError),
 }
 
 /// Errors of the section-hydrodynamics stage.

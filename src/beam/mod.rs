@@ -16,6 +16,7 @@ pub mod assembly;
 pub mod banded;
 pub mod eigen;
 pub mod element;
+pub mod lateral;
 pub mod mesh;
 pub mod modes;
 
