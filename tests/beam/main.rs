@@ -8,6 +8,8 @@ mod support;
 mod convergence;
 mod dense_crosscheck;
 mod euler_bernoulli;
+mod lateral;
+mod lateral_reference;
 mod modal_loads;
 mod orthogonality;
 mod point_mass;
