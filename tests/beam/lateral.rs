@@ -401,6 +401,7 @@ fn tapered_ship() -> LateralProperties {
 /// generalized masses equal an independent Simpson quadrature of
 /// ∫ [m (v − eφ)² + i_x φ² + I_z θ²] dx + point masses (1e-8).
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn all_modes_are_mass_and_stiffness_orthogonal() {
     let p = tapered_ship();
     let d = solve(&p, 150, 8);

@@ -163,11 +163,13 @@ fn determinant(mut a: Mat) -> f64 {
             det = -det;
         }
         det *= a[c][c];
-        for i in c + 1..n {
-            let f = a[i][c] / a[c][c];
-            for j in c..n {
-                a[i][j] -= f * a[c][j];
-            }
+        let pivot_row = a[c].clone();
+        for row in a.iter_mut().skip(c + 1) {
+            let f = row[c] / pivot_row[c];
+            row.iter_mut()
+                .zip(&pivot_row)
+                .skip(c)
+                .for_each(|(x, p)| *x -= f * p);
         }
     }
     det

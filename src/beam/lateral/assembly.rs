@@ -24,7 +24,9 @@
 //! Point mass M_p at x_p with centre height z_p, roll inertia J_x and yaw
 //! inertia J_z (about its own centre), lumped at its node with
 //! e_p = z_p − z_s(x_p) (z_s the limit from forward at a step):
-//! M[v,v] += M_p, M[v,φ] −= M_p e_p, M[φ,φ] += M_p e_p² + J_x, M[θ,θ] += J_z
+//! ```text
+//! M[v,v] += M_p,  M[v,φ] −= M_p e_p,  M[φ,φ] += M_p e_p² + J_x,  M[θ,θ] += J_z
+//! ```
 //! (the kinetic energy ½ M_p (v̇ − e_p φ̇)² + ½ J_x φ̇² + ½ J_z θ̇²).
 
 use super::element::{LateralElement, LateralElementVector, LATERAL_ELEMENT_DOFS};
