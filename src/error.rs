@@ -121,6 +121,16 @@ pub enum SectionError {
         /// Panels on the half contour.
         panels: usize,
     },
+    /// A section problem not implemented in water of finite depth (the
+    /// antisymmetric sway/roll problems are deep water only,
+    /// docs/theory.md §11).
+    #[error("section {problem} is implemented in deep water only (depth {depth} m given)")]
+    DeepWaterOnly {
+        /// The problem asked for, e.g. "sway/roll radiation".
+        problem: &'static str,
+        /// The finite depth given, m.
+        depth: f64,
+    },
     /// `--method multipole`: no one-to-one conformal map fits a station.
     #[error(
         "station {station} (x = {x} m): no one-to-one {terms}-parameter conformal map fits this section (re-entrant or too sharp for the multipole method); use --method close-fit"

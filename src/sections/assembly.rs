@@ -18,7 +18,8 @@
 //! the frequency and the cache; the solver asks it for each row's parts.
 
 use super::influence::{
-    logarithmic_row_into, wave_matrix_row_into, LogScratch, RowScratch, SourceSet, VertexWaves,
+    logarithmic_row_into, logarithmic_row_signed_into, wave_matrix_row_into,
+    wave_matrix_row_signed_into, LogScratch, RowScratch, SourceSet, VertexWaves,
 };
 use super::lid_block::{LidLogBlock, LidWaveBlock};
 use super::panel::Panel;
@@ -34,6 +35,10 @@ pub(super) struct RowAssembly<'a> {
     waves: Option<WaveRows>,
     /// The logarithmic part.
     logarithms: LogarithmicRows<'a>,
+    /// The centreplane mirror's source density over the panel's: 1 in the
+    /// symmetric (heave) problem, −1 in the antisymmetric (sway, roll)
+    /// one (docs/theory.md §11).
+    mirror: f64,
 }
 
 /// The wave part at wavenumber K.
@@ -102,7 +107,26 @@ impl<'a> RowAssembly<'a> {
             sources,
             waves,
             logarithms,
+            mirror: 1.0,
         }
+    }
+
+    /// The assembly of the antisymmetric system (mirror density −σ: sway
+    /// and roll, docs/theory.md §11) on `body` and `lid` at `k`, without
+    /// cached logarithms (the cache holds the symmetric ones). The same
+    /// kernels with the mirror halves weighted by −1; the lid rows' body
+    /// logarithms still vanish (∂/∂z of ln r + ln r₂ is zero on z = 0
+    /// for each half, [`lid_logarithmic_row`]).
+    pub(super) fn antisymmetric(body: &[Panel], lid: &[Panel], k: Option<f64>) -> RowAssembly<'a> {
+        RowAssembly {
+            mirror: -1.0,
+            ..RowAssembly::new(body, lid, k, None)
+        }
+    }
+
+    /// The mirror's density factor of this system (1 or −1).
+    pub(super) fn mirror(&self) -> f64 {
+        self.mirror
     }
 
     /// The panel moments v_j of every source (the columns of the rank-one
@@ -136,6 +160,9 @@ impl<'a> RowAssembly<'a> {
             return None;
         };
         let on_body = i < self.body_panels;
+        if self.mirror != 1.0 {
+            return Some(self.signed_wave_part(waves, i, p, direction, scratch, gradient, value));
+        }
         match &waves.lid {
             Some(lid) if !on_body => {
                 let field = wave_matrix_row_into(
@@ -165,6 +192,53 @@ impl<'a> RowAssembly<'a> {
         }
     }
 
+    /// [`RowAssembly::wave_part`] of the antisymmetric system.
+    #[allow(clippy::too_many_arguments)]
+    fn signed_wave_part(
+        &self,
+        waves: &WaveRows,
+        i: usize,
+        p: [f64; 2],
+        direction: [f64; 2],
+        scratch: &mut RowScratch,
+        gradient: &mut Vec<f64>,
+        value: Option<&mut Vec<f64>>,
+    ) -> Complex64 {
+        let n = self.sources.len();
+        let mirror = self.mirror;
+        match &waves.lid {
+            Some(lid) if i >= self.body_panels => {
+                let field = wave_matrix_row_signed_into(
+                    waves.k,
+                    mirror,
+                    p,
+                    direction,
+                    &lid.body,
+                    &lid.body_waves,
+                    scratch,
+                    gradient,
+                    None,
+                );
+                let row = i - self.body_panels;
+                gradient.extend(
+                    (0..n - self.body_panels).map(|j| lid.block.at_signed(row, j, mirror).d_dz.re),
+                );
+                field
+            }
+            _ => wave_matrix_row_signed_into(
+                waves.k,
+                mirror,
+                p,
+                direction,
+                &self.sources,
+                &waves.vertex_waves,
+                scratch,
+                gradient,
+                value,
+            ),
+        }
+    }
+
     /// The logarithmic part of row `i` (collocation point `p`): value,
     /// ∂/∂y, ∂/∂z of every source, from the cache or computed into `row`.
     pub(super) fn logarithmic_part<'b>(
@@ -176,6 +250,28 @@ impl<'a> RowAssembly<'a> {
     ) -> &'b [[f64; 3]] {
         let n = self.sources.len();
         row.clear();
+        if self.mirror != 1.0 {
+            let mirror = self.mirror;
+            match &self.logarithms {
+                LogarithmicRows::LidBlock(block) if i >= self.body_panels => {
+                    row.extend(std::iter::repeat_n([0.0; 3], self.body_panels));
+                    block.extend_row_signed(i - self.body_panels, mirror, row);
+                }
+                LogarithmicRows::Cached(_) | LogarithmicRows::LidBlock(_) => {
+                    logarithmic_row_signed_into(true, mirror, p, &self.sources, Some(i), scratch, row)
+                }
+                LogarithmicRows::General { finite } => logarithmic_row_signed_into(
+                    *finite,
+                    mirror,
+                    p,
+                    &self.sources,
+                    Some(i),
+                    scratch,
+                    row,
+                ),
+            }
+            return row;
+        }
         match &self.logarithms {
             LogarithmicRows::Cached(entries) => return &entries[i * n..(i + 1) * n],
             LogarithmicRows::LidBlock(block) if i >= self.body_panels => {

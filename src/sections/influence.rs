@@ -92,6 +92,16 @@ impl Influence {
         }
     }
 
+    /// This influence times `factor` (the antisymmetric mirror's −1).
+    #[inline(always)]
+    pub(super) fn scaled(self, factor: f64) -> Influence {
+        Influence {
+            value: self.value * factor,
+            d_dy: self.d_dy * factor,
+            d_dz: self.d_dz * factor,
+        }
+    }
+
     pub(super) fn add_real(&mut self, [value, d_dy, d_dz]: [f64; 3]) {
         self.value += value;
         self.d_dy += d_dy;
@@ -358,6 +368,22 @@ pub fn logarithmic_row_into(
     scratch: &mut LogScratch,
     row: &mut Vec<[f64; 3]>,
 ) {
+    logarithmic_row_signed_into(finite, 1.0, p, sources, own, scratch, row);
+}
+
+/// [`logarithmic_row_into`] with the centreplane mirror's source density
+/// `mirror` times the panel's: 1 for the symmetric (heave) problem, −1
+/// for the antisymmetric (sway, roll) one (docs/theory.md §11; with 1 the
+/// same arithmetic, bit for bit, as the symmetric row).
+pub fn logarithmic_row_signed_into(
+    finite: bool,
+    mirror: f64,
+    p: [f64; 2],
+    sources: &SourceSet,
+    own: Option<usize>,
+    scratch: &mut LogScratch,
+    row: &mut Vec<[f64; 3]>,
+) {
     let sign = if finite { 1.0 } else { -1.0 };
     let LogScratch { squared, logs } = scratch;
     squared.clear();
@@ -381,7 +407,7 @@ pub fn logarithmic_row_into(
     // The parts that run from a to b (the panel and its image) are lanes
     // 0 and 1; a mirror runs from b' to a' (lanes 2 and 3).
     let forward = f64x4::from([-1.0, -1.0, 0.0, 0.0]).cmp_lt(f64x4::ZERO);
-    let weights = f64x4::from([1.0, sign, 1.0, sign]);
+    let weights = f64x4::from([1.0, sign, mirror, mirror * sign]);
     let (py, pz) = (f64x4::splat(p[0]), f64x4::splat(p[1]));
     row.reserve(sources.len());
     // The four parts of a panel are the four lanes.
@@ -450,10 +476,48 @@ pub fn wave_row_into(
     scratch: &mut RowScratch,
     row: &mut Vec<Influence>,
 ) {
+    wave_row_signed_into(k, 1.0, p, sources, scratch, row);
+}
+
+/// [`wave_row_into`] with the mirror's density `mirror` times the
+/// panel's (1 symmetric, −1 antisymmetric; [`logarithmic_row_signed_into`]).
+pub fn wave_row_signed_into(
+    k: f64,
+    mirror: f64,
+    p: [f64; 2],
+    sources: &SourceSet,
+    scratch: &mut RowScratch,
+    row: &mut Vec<Influence>,
+) {
     let waves = VertexWaves::new(k, sources);
     let terms = VertexTerms::evaluate(k, p, sources, &waves, scratch);
     let two_ln_k = 2.0 * k.ln();
-    row.extend((0..sources.len()).map(|j| terms.panel(sources, j, k, two_ln_k, p)));
+    row.extend((0..sources.len()).map(|j| terms.panel(sources, j, k, two_ln_k, p, mirror)));
+}
+
+/// [`influence_row`] with the mirror's density `mirror` times the panel's
+/// (1 symmetric, −1 antisymmetric): the complex value and gradient of
+/// every source panel and its mirror at `p`, general form (no cached
+/// logarithms). The tests' reference for the antisymmetric rows.
+#[cfg(test)]
+pub fn influence_row_signed(
+    k: Option<f64>,
+    mirror: f64,
+    p: [f64; 2],
+    sources: &[&Panel],
+    own: Option<usize>,
+) -> Vec<Influence> {
+    let sources = SourceSet::new(sources);
+    let scratch = &mut RowScratch::default();
+    let mut row = Vec::with_capacity(sources.len());
+    match k {
+        Some(k) => wave_row_signed_into(k, mirror, p, &sources, scratch, &mut row),
+        None => row.resize(sources.len(), Influence::ZERO),
+    }
+    let mut logs = Vec::with_capacity(sources.len());
+    logarithmic_row_signed_into(k.is_some(), mirror, p, &sources, own, &mut scratch.log, &mut logs);
+    add_logarithmic(&mut row, &logs);
+    row
 }
 
 /// The real parts of [`wave_row_into`] that a collocation equation uses:
@@ -479,6 +543,26 @@ pub fn wave_matrix_row_into(
     waves: &VertexWaves,
     scratch: &mut RowScratch,
     gradient: &mut Vec<f64>,
+    value: Option<&mut Vec<f64>>,
+) -> Complex64 {
+    wave_matrix_row_signed_into(
+        k, 1.0, p, direction, sources, waves, scratch, gradient, value,
+    )
+}
+
+/// [`wave_matrix_row_into`] with the mirror's density `mirror` times the
+/// panel's (1 symmetric, −1 antisymmetric; with 1 the same arithmetic,
+/// bit for bit: the mirror halves are multiplied by exactly 1).
+#[allow(clippy::too_many_arguments)]
+pub fn wave_matrix_row_signed_into(
+    k: f64,
+    mirror: f64,
+    p: [f64; 2],
+    direction: [f64; 2],
+    sources: &SourceSet,
+    waves: &VertexWaves,
+    scratch: &mut RowScratch,
+    gradient: &mut Vec<f64>,
     mut value: Option<&mut Vec<f64>>,
 ) -> Complex64 {
     let terms = VertexTerms::evaluate(k, p, sources, waves, scratch);
@@ -497,14 +581,16 @@ pub fn wave_matrix_row_into(
             && sources.ends[j + 3][0] == a + 3
             && lengths[j..j + 4].iter().all(|&l| l >= short)
         {
-            let (g, v) = matrix_lanes(&terms, sources, j, a, p, direction, inverse_k, two_ln_k);
+            let (g, v) = matrix_lanes(
+                &terms, sources, j, a, p, direction, inverse_k, two_ln_k, mirror,
+            );
             gradient.extend(g.to_array());
             if let Some(value) = value.as_deref_mut() {
                 value.extend(v.to_array());
             }
             j += 4;
         } else {
-            let (g, v) = matrix_panel(&terms, sources, j, k, two_ln_k, p, direction);
+            let (g, v) = matrix_panel(&terms, sources, j, k, two_ln_k, p, direction, mirror);
             gradient.push(g);
             if let Some(value) = value.as_deref_mut() {
                 value.push(v);
@@ -516,7 +602,7 @@ pub fn wave_matrix_row_into(
     // plain segments), again as wave_half (split pairs are never short).
     for &id in terms.splits {
         let j = id / 2;
-        let (g, v) = matrix_panel(&terms, sources, j, k, two_ln_k, p, direction);
+        let (g, v) = matrix_panel(&terms, sources, j, k, two_ln_k, p, direction, mirror);
         gradient[start_g + j] = g;
         if let Some(value) = value.as_deref_mut() {
             value[start_v + j] = v;
@@ -536,8 +622,9 @@ fn matrix_panel(
     two_ln_k: f64,
     p: [f64; 2],
     direction: [f64; 2],
+    mirror: f64,
 ) -> (f64, f64) {
-    let inf = terms.panel(sources, j, k, two_ln_k, p);
+    let inf = terms.panel(sources, j, k, two_ln_k, p, mirror);
     (
         direction[0] * inf.d_dy.re + direction[1] * inf.d_dz.re,
         inf.value.re,
@@ -560,6 +647,7 @@ fn matrix_lanes(
     direction: [f64; 2],
     inverse_k: f64,
     two_ln_k: f64,
+    mirror: f64,
 ) -> (f64x4, f64x4) {
     let load = |column: &[f64], at: usize| -> f64x4 {
         let four: [f64; 4] = column[at..at + 4].try_into().expect("four lanes");
@@ -603,10 +691,13 @@ fn matrix_lanes(
             (de_re * c_re + de_im * c_im) * two_pi,
             (de_im * c_re - de_re * c_im) * two_pi,
         );
-        value += ell * two_ln_k - int_g_re * 2.0 - e_im * inverse_k;
+        // The mirror half with its density factor (exactly 1 in the
+        // symmetric problem).
+        let weight = if h == 0 { 1.0 } else { mirror };
+        value += (ell * two_ln_k - int_g_re * 2.0 - e_im * inverse_k) * weight;
         let d_dy = s * (f_im * 2.0 + e_re);
         let d_dz = -(f_re * 2.0) - e_im;
-        gradient += d_dy * direction[0] + d_dz * direction[1];
+        gradient += (d_dy * direction[0] + d_dz * direction[1]) * weight;
     }
     (gradient, value)
 }
@@ -709,6 +800,7 @@ impl<'a> VertexTerms<'a> {
         k: f64,
         two_ln_k: f64,
         p: [f64; 2],
+        mirror_density: f64,
     ) -> Influence {
         let [source, mirror] = &sources.pairs[j];
         let [a, b] = sources.ends[j];
@@ -717,7 +809,7 @@ impl<'a> VertexTerms<'a> {
         };
         let direct = half(source, self.direct(a), self.direct(b), 2 * j);
         let mirrored = half(mirror, self.mirrored(b), self.mirrored(a), 2 * j + 1);
-        direct.plus(mirrored)
+        direct.plus(mirrored.scaled(mirror_density))
     }
 }
 

@@ -70,6 +70,13 @@ impl LidWaveBlock {
         let [direct, mirror] = block_indices(self.panels, i, j);
         self.integrals[direct].plus(self.integrals[mirror])
     }
+
+    /// [`LidWaveBlock::at`] with the mirror's density `mirror` times the
+    /// panel's (−1: the antisymmetric problem, docs/theory.md §11).
+    pub fn at_signed(&self, i: usize, j: usize, mirror: f64) -> Influence {
+        let [direct, image] = block_indices(self.panels, i, j);
+        self.integrals[direct].plus(self.integrals[image].scaled(mirror))
+    }
 }
 
 /// The lid–lid block of the logarithmic influence (ln r + ln r₂, finite
@@ -131,6 +138,16 @@ impl LidLogBlock {
     /// Appends the lid sources' part of the row of lid field point `i`.
     pub fn extend_row(&self, i: usize, row: &mut Vec<[f64; 3]>) {
         row.extend((0..self.panels).map(|j| self.at(i, j)));
+    }
+
+    /// [`LidLogBlock::extend_row`] with the mirror's density `mirror` times
+    /// the panel's (−1: the antisymmetric problem).
+    pub fn extend_row_signed(&self, i: usize, mirror: f64, row: &mut Vec<[f64; 3]>) {
+        row.extend((0..self.panels).map(|j| {
+            let [direct, image] = block_indices(self.panels, i, j);
+            let (a, b) = (self.integrals[direct], self.integrals[image]);
+            [a[0] + mirror * b[0], a[1] + mirror * b[1], a[2] + mirror * b[2]]
+        }));
     }
 }
 

@@ -19,6 +19,10 @@
 //! - `assembly`: which kernel gives each part of a row of the system;
 //! - [`radiation`]: close-fit source solver (heave radiation, any
 //!   symmetric normal velocity) with irregular-frequency removal;
+//! - [`antisymmetric`]: the same for the antisymmetric problems (sway,
+//!   roll and their coupling; any odd normal velocity), deep water;
+//! - [`antisymmetric_excitation`]: sway/roll wave excitation — Froude–Krylov
+//!   on the exact contour, Haskind, direct beam-sea diffraction;
 //! - [`solver`]: default numerics (nested meshes + Richardson);
 //! - [`lewis`], [`conformal`], [`multipole`]: Lewis forms, close-fit
 //!   conformal maps (e.g. of rectangles) and the Ursell–Tasai multipole
@@ -31,6 +35,8 @@
 //! - [`multipole_hull`]: all stations by multipoles on close-fit maps
 //!   (`springing sections --method multipole`).
 
+pub mod antisymmetric;
+pub mod antisymmetric_excitation;
 mod assembly;
 pub mod conformal;
 pub mod diffraction;

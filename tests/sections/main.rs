@@ -15,3 +15,4 @@ mod lid;
 mod multipole;
 mod radiation;
 mod rectangle;
+mod sway_roll;
