@@ -75,10 +75,11 @@
 
 use super::assembly::RowAssembly;
 use super::geometry::{SectionMesh, SectionShape};
-use super::influence::RowScratch;
+use super::influence::{logarithmic_row_signed_into, LogScratch, RowScratch, SourceSet};
+use super::lid_block::LidLogBlock;
 use super::panel::Panel;
 use super::radiation::Frequency;
-use super::solver::{MeshRequest, SectionSolver};
+use super::solver::{MeshKey, MeshRequest, SectionSolver};
 use crate::error::SectionError;
 use crate::linalg::RankOneImaginaryLu;
 use crate::simd::exp_mean;
@@ -115,6 +116,19 @@ impl AntisymmetricSolution {
         water: &Water,
         normal_velocities: &[Vec<Complex64>],
     ) -> Result<AntisymmetricSolution, SectionError> {
+        Self::with_rankine(mesh, frequency, water, normal_velocities, None)
+    }
+
+    /// The same, reusing the antisymmetric logarithmic influences
+    /// `rankine` of `mesh` (finite frequency; ignored at ω = ∞, where the
+    /// free-surface image changes sign, and if made for another mesh size).
+    pub fn with_rankine(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        water: &Water,
+        normal_velocities: &[Vec<Complex64>],
+        rankine: Option<&AntisymmetricRankine>,
+    ) -> Result<AntisymmetricSolution, SectionError> {
         if let Some(depth) = water.depth.metres() {
             return Err(SectionError::DeepWaterOnly {
                 problem: "sway/roll (antisymmetric) radiation and diffraction",
@@ -135,7 +149,10 @@ impl AntisymmetricSolution {
         if normal_velocities.iter().any(|r| r.len() != nb) {
             return Err(singular);
         }
-        let assembly = RowAssembly::antisymmetric(&mesh.body, lid, k);
+        let cached = rankine
+            .filter(|_| k.is_some())
+            .map(|r| r.entries.as_slice());
+        let assembly = RowAssembly::antisymmetric(&mesh.body, lid, k, cached);
         debug_assert_eq!(assembly.mirror(), -1.0);
         let sources: Vec<&Panel> = mesh.body.iter().chain(lid).collect();
         let sine_moments = match k {
@@ -236,6 +253,84 @@ impl AntisymmetricSolution {
         self.wavenumber.map_or(Complex64::new(0.0, 0.0), |k| {
             Complex64::new(0.0, 2.0 * std::f64::consts::PI * k) * self.far_field(r)
         })
+    }
+}
+
+/// The frequency-independent part of the finite-frequency antisymmetric
+/// influence matrix of one mesh: ∫ (ln r + ln r₂) over every source panel
+/// (body, then lid) minus the same over its mirror, value, ∂/∂y, ∂/∂z
+/// from every collocation point (the antisymmetric counterpart of
+/// [`super::radiation::RankineInfluence`]; a quarter to a third of a
+/// solve, computed once per mesh).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AntisymmetricRankine {
+    /// Row-major (collocation i, source j); on a lid row of equal lid
+    /// panels the body sources' entries are zero (their ∂/∂z vanishes on
+    /// z = 0, the only part a lid row uses).
+    entries: Vec<[f64; 3]>,
+}
+
+impl AntisymmetricRankine {
+    /// The antisymmetric logarithmic influences of `mesh` (body and lid).
+    pub fn new(mesh: &SectionMesh) -> AntisymmetricRankine {
+        let sources: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
+        let source_set = SourceSet::new(&sources);
+        let nb = mesh.body.len();
+        let mut entries = Vec::with_capacity(sources.len() * sources.len());
+        let mut scratch = LogScratch::default();
+        let block = LidLogBlock::new(&mesh.lid);
+        for (i, c) in sources.iter().enumerate() {
+            match &block {
+                Some(block) if i >= nb => {
+                    entries.extend(std::iter::repeat_n([0.0; 3], nb));
+                    block.extend_row_signed(i - nb, -1.0, &mut entries);
+                }
+                _ => logarithmic_row_signed_into(
+                    true,
+                    -1.0,
+                    c.midpoint(),
+                    &source_set,
+                    Some(i),
+                    &mut scratch,
+                    &mut entries,
+                ),
+            }
+        }
+        AntisymmetricRankine { entries }
+    }
+}
+
+/// The antisymmetric logarithmic influences of the meshes of one section
+/// shape, shared by every frequency (and thread) using the same mesh,
+/// keyed by [`MeshKey`] (as [`super::solver::RankineCache`]).
+#[derive(Debug, Default)]
+pub struct AntisymmetricRankineCache {
+    entries: std::sync::Mutex<Vec<(MeshKey, std::sync::Arc<AntisymmetricRankine>)>>,
+}
+
+impl AntisymmetricRankineCache {
+    fn lock(
+        &self,
+    ) -> std::sync::MutexGuard<'_, Vec<(MeshKey, std::sync::Arc<AntisymmetricRankine>)>> {
+        // A poisoned lock only means another thread panicked mid-insert of
+        // a complete entry; the list itself is always consistent.
+        self.entries.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The influences of `mesh` (whose key is `key`), computed on first
+    /// request.
+    pub fn get(&self, key: MeshKey, mesh: &SectionMesh) -> std::sync::Arc<AntisymmetricRankine> {
+        if let Some((_, r)) = self.lock().iter().find(|(k, _)| *k == key) {
+            return r.clone();
+        }
+        // Computed outside the lock; a concurrent duplicate is identical.
+        let r = std::sync::Arc::new(AntisymmetricRankine::new(mesh));
+        let mut entries = self.lock();
+        if let Some((_, existing)) = entries.iter().find(|(k, _)| *k == key) {
+            return existing.clone();
+        }
+        entries.push((key, r.clone()));
+        r
     }
 }
 
@@ -349,8 +444,20 @@ impl SwayRollRadiation {
         frequency: Frequency,
         water: &Water,
     ) -> Result<SwayRollRadiation, SectionError> {
+        Self::with_rankine(mesh, frequency, water, None)
+    }
+
+    /// The same, reusing the antisymmetric logarithmic influences of
+    /// `mesh` (`rankine`, finite frequency only).
+    pub fn with_rankine(
+        mesh: &SectionMesh,
+        frequency: Frequency,
+        water: &Water,
+        rankine: Option<&AntisymmetricRankine>,
+    ) -> Result<SwayRollRadiation, SectionError> {
         let [sway, roll] = sway_roll_normal_velocities(mesh);
-        let solution = AntisymmetricSolution::new(mesh, frequency, water, &[sway, roll])?;
+        let solution =
+            AntisymmetricSolution::with_rankine(mesh, frequency, water, &[sway, roll], rankine)?;
         // −2ρ Σ φ_k n_j L (both sides), a − i b/ω.
         let normals: Vec<[f64; 2]> = mesh
             .body
@@ -491,13 +598,37 @@ impl SectionSolver {
         frequency: Frequency,
         water: &Water,
     ) -> Result<SwayRollSolution, SectionError> {
+        self.sway_roll_solutions_cached(shape, frequency, water, None)
+    }
+
+    /// [`SectionSolver::sway_roll_solutions`] reusing the antisymmetric
+    /// logarithmic influences of meshes already met for the same shape
+    /// (`cache`; one cache per shape, as [`super::solver::RankineCache`]).
+    pub fn sway_roll_solutions_cached(
+        &self,
+        shape: &SectionShape,
+        frequency: Frequency,
+        water: &Water,
+        cache: Option<&AntisymmetricRankineCache>,
+    ) -> Result<SwayRollSolution, SectionError> {
         let request = self.mesh_request(shape, frequency, water);
         let coarse_mesh = self.mesh_of(shape, request);
         let fine_mesh = coarse_mesh.refined();
-        let fine = SwayRollRadiation::new(&fine_mesh, frequency, water)?;
+        let finite = matches!(frequency, Frequency::Finite(_));
+        let logs =
+            |key: MeshKey, mesh: &SectionMesh| cache.filter(|_| finite).map(|c| c.get(key, mesh));
+        let fine_logs = logs(MeshKey::fine(request), &fine_mesh);
+        let fine =
+            SwayRollRadiation::with_rankine(&fine_mesh, frequency, water, fine_logs.as_deref())?;
         let coarse = if self.extrapolate {
+            let coarse_logs = logs(MeshKey::coarse(request), &coarse_mesh);
             Some((
-                SwayRollRadiation::new(&coarse_mesh, frequency, water)?,
+                SwayRollRadiation::with_rankine(
+                    &coarse_mesh,
+                    frequency,
+                    water,
+                    coarse_logs.as_deref(),
+                )?,
                 coarse_mesh,
             ))
         } else {
@@ -561,6 +692,24 @@ mod tests {
         }
     }
 
+    /// The cached antisymmetric logarithms give the same solution, bit for
+    /// bit, as the rows computed in each solve.
+    #[test]
+    fn cached_logarithms_give_the_same_solution() {
+        let form = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
+        let mesh = SectionShape::new(form.contour(32)).mesh(24, 8);
+        let water = Water::deep(1000.0, 9.81);
+        let rankine = AntisymmetricRankine::new(&mesh);
+        for f in [Frequency::Finite(1.3), Frequency::Infinite] {
+            let plain = SwayRollRadiation::new(&mesh, f, &water).expect("solves");
+            let cached =
+                SwayRollRadiation::with_rankine(&mesh, f, &water, Some(&rankine)).expect("solves");
+            assert_eq!(plain.added_mass, cached.added_mass);
+            assert_eq!(plain.damping, cached.damping);
+            assert_eq!(plain.potential, cached.potential);
+        }
+    }
+
     /// The assembled real matrix rows (fast kernels, lid blocks) equal the
     /// real parts of the general signed rows to 1e-12 of the row scale:
     /// the solver's potential against Σ_j G_ij σ_j from the general rows.
@@ -568,10 +717,10 @@ mod tests {
     fn solved_potential_matches_the_general_rows() {
         let form = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
         let mesh = SectionShape::new(form.contour(32)).mesh(24, 8);
-        let water = Water::default();
+        let water = Water::deep(1000.0, 9.81);
         for omega in [0.5, 2.0, 4.0] {
-            let r = SwayRollRadiation::new(&mesh, Frequency::Finite(omega), &water)
-                .expect("solves");
+            let r =
+                SwayRollRadiation::new(&mesh, Frequency::Finite(omega), &water).expect("solves");
             let k = omega * omega / water.gravity;
             let sources: Vec<&Panel> = mesh.body.iter().chain(&mesh.lid).collect();
             for (i, c) in mesh.body.iter().enumerate() {

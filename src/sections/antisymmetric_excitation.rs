@@ -130,7 +130,10 @@ pub struct BeamSeaLateralExcitation {
 fn odd_incident_normal_velocity(panel: &Panel, omega: f64, k: f64, gravity: f64) -> Complex64 {
     let ([y, z], [ny, nz]) = (panel.midpoint(), panel.normal());
     let e = (k * z).exp();
-    Complex64::new(gravity / omega * k * e * ((k * y).cos() * ny + (k * y).sin() * nz), 0.0)
+    Complex64::new(
+        gravity / omega * k * e * ((k * y).cos() * ny + (k * y).sin() * nz),
+        0.0,
+    )
 }
 
 /// Beam-sea sway and roll excitation of `shape` on `mesh` at wave

@@ -112,15 +112,22 @@ impl<'a> RowAssembly<'a> {
     }
 
     /// The assembly of the antisymmetric system (mirror density −σ: sway
-    /// and roll, docs/theory.md §11) on `body` and `lid` at `k`, without
-    /// cached logarithms (the cache holds the symmetric ones). The same
-    /// kernels with the mirror halves weighted by −1; the lid rows' body
-    /// logarithms still vanish (∂/∂z of ln r + ln r₂ is zero on z = 0
-    /// for each half, [`lid_logarithmic_row`]).
-    pub(super) fn antisymmetric(body: &[Panel], lid: &[Panel], k: Option<f64>) -> RowAssembly<'a> {
+    /// and roll, docs/theory.md §11) on `body` and `lid` at `k`, reusing
+    /// the mesh's antisymmetric logarithmic influences `cached` (finite
+    /// frequency; they must be the antisymmetric ones,
+    /// `super::antisymmetric::AntisymmetricRankine`). The same kernels with
+    /// the mirror halves weighted by −1; the lid rows' body logarithms
+    /// still vanish (∂/∂z of ln r + ln r₂ is zero on z = 0 for each half,
+    /// [`lid_logarithmic_row`]).
+    pub(super) fn antisymmetric(
+        body: &[Panel],
+        lid: &[Panel],
+        k: Option<f64>,
+        cached: Option<&'a [[f64; 3]]>,
+    ) -> RowAssembly<'a> {
         RowAssembly {
             mirror: -1.0,
-            ..RowAssembly::new(body, lid, k, None)
+            ..RowAssembly::new(body, lid, k, cached)
         }
     }
 
@@ -253,13 +260,20 @@ impl<'a> RowAssembly<'a> {
         if self.mirror != 1.0 {
             let mirror = self.mirror;
             match &self.logarithms {
+                LogarithmicRows::Cached(entries) => return &entries[i * n..(i + 1) * n],
                 LogarithmicRows::LidBlock(block) if i >= self.body_panels => {
                     row.extend(std::iter::repeat_n([0.0; 3], self.body_panels));
                     block.extend_row_signed(i - self.body_panels, mirror, row);
                 }
-                LogarithmicRows::Cached(_) | LogarithmicRows::LidBlock(_) => {
-                    logarithmic_row_signed_into(true, mirror, p, &self.sources, Some(i), scratch, row)
-                }
+                LogarithmicRows::LidBlock(_) => logarithmic_row_signed_into(
+                    true,
+                    mirror,
+                    p,
+                    &self.sources,
+                    Some(i),
+                    scratch,
+                    row,
+                ),
                 LogarithmicRows::General { finite } => logarithmic_row_signed_into(
                     *finite,
                     mirror,

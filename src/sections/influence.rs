@@ -515,7 +515,15 @@ pub fn influence_row_signed(
         None => row.resize(sources.len(), Influence::ZERO),
     }
     let mut logs = Vec::with_capacity(sources.len());
-    logarithmic_row_signed_into(k.is_some(), mirror, p, &sources, own, &mut scratch.log, &mut logs);
+    logarithmic_row_signed_into(
+        k.is_some(),
+        mirror,
+        p,
+        &sources,
+        own,
+        &mut scratch.log,
+        &mut logs,
+    );
     add_logarithmic(&mut row, &logs);
     row
 }

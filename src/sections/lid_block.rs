@@ -146,7 +146,11 @@ impl LidLogBlock {
         row.extend((0..self.panels).map(|j| {
             let [direct, image] = block_indices(self.panels, i, j);
             let (a, b) = (self.integrals[direct], self.integrals[image]);
-            [a[0] + mirror * b[0], a[1] + mirror * b[1], a[2] + mirror * b[2]]
+            [
+                a[0] + mirror * b[0],
+                a[1] + mirror * b[1],
+                a[2] + mirror * b[2],
+            ]
         }));
     }
 }

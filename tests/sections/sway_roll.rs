@@ -120,12 +120,9 @@ fn semicircle_sway_converges_with_panels() {
         let values: Vec<(usize, f64, f64)> = [16, 32, 64, 128, 256]
             .iter()
             .map(|&n| {
-                let r = SwayRollRadiation::new(
-                    &shape.mesh(n, n / 2),
-                    Frequency::Finite(omega),
-                    &WATER,
-                )
-                .expect("solves");
+                let r =
+                    SwayRollRadiation::new(&shape.mesh(n, n / 2), Frequency::Finite(omega), &WATER)
+                        .expect("solves");
                 (n, r.added_mass.m22, r.damping.m22)
             })
             .collect();
@@ -263,7 +260,7 @@ fn sway_roll_coupling_is_reciprocal() {
             report.push((panels, worst));
         }
         eprintln!(
-            "{name}: reciprocity (coarse panels requested, |a24 - a42|/sqrt(a22 a44), |b24 - b42|/sqrt(|Z22 Z44|)): {}",
+            "{name}: reciprocity (SectionSolver::panels, |a24 - a42|/sqrt(a22 a44), |b24 - b42|/sqrt(|Z22 Z44|)): {}",
             report
                 .iter()
                 .map(|(n, w)| format!("{n}: {:.2e}, {:.2e}", w[0], w[1]))
@@ -334,7 +331,10 @@ fn lid_removes_the_antisymmetric_irregular_frequencies() {
             antisymmetric_irregular(beam, draft, 2),
             antisymmetric_irregular(beam, draft, 4)
         );
-        assert!(without.iter().cloned().fold(0.0, f64::max) > 1e-2, "{without:?}");
+        assert!(
+            without.iter().cloned().fold(0.0, f64::max) > 1e-2,
+            "{without:?}"
+        );
         assert!(with.iter().all(|&w| w < 1e-3), "{with:?}");
     }
 }
@@ -373,11 +373,11 @@ fn direct_diffraction_equals_haskind() {
                 if total.norm() >= 0.05 * scale {
                     worst[j] = worst[j].max(gap / total.norm());
                 }
-                let total_ext =
-                    2.0 * total - (ec.froude_krylov[j] + ec.diffraction_direct[j]);
+                let total_ext = 2.0 * total - (ec.froude_krylov[j] + ec.diffraction_direct[j]);
                 let far = RHO * G * c.wave_amplitude_ratio[j] / k;
                 if nd <= 2.0 && total_ext.norm() >= 0.05 * scale {
-                    worst[2 + j] = worst[2 + j].max((total_ext.norm() - far).abs() / total_ext.norm());
+                    worst[2 + j] =
+                        worst[2 + j].max((total_ext.norm() - far).abs() / total_ext.norm());
                 }
             }
         }
@@ -429,5 +429,8 @@ fn finite_depth_is_refused() {
         ..WATER
     };
     let e = solver().sway_roll(&rectangle(2.0, 1.0), Frequency::Finite(2.0), &water);
-    assert!(matches!(e, Err(SectionError::DeepWaterOnly { .. })), "{e:?}");
+    assert!(
+        matches!(e, Err(SectionError::DeepWaterOnly { .. })),
+        "{e:?}"
+    );
 }
