@@ -23,6 +23,8 @@
 //! - [`lewis`], [`conformal`], [`multipole`]: Lewis forms, close-fit
 //!   conformal maps (e.g. of rectangles) and the Ursell–Tasai multipole
 //!   method on them, the independent second solver;
+//! - [`multipole_antisymmetric`]: sway and roll by antisymmetric
+//!   multipoles on the same maps (reference for the horizontal problem);
 //! - [`eigenfunction`]: heave of a rectangle in finite depth by matched
 //!   eigenfunction expansions (reference for finite-depth solvers);
 //! - [`froude_krylov`]: F(x) on the exact contour and the Smith depth;
@@ -46,6 +48,7 @@ pub(crate) mod influence;
 pub mod lewis;
 pub(crate) mod lid_block;
 pub mod multipole;
+pub mod multipole_antisymmetric;
 pub mod multipole_hull;
 pub(crate) mod panel;
 pub mod radiation;
