@@ -111,11 +111,18 @@
 //! an independent damping (from c only) checked against the pressure's.
 //!
 //! Convergence: the body meets the free surface at a right angle (Z′(1)
-//! real), and at finite frequency the corner conditions are incompatible
-//! at second order (φ_yz from the body ≠ K φ_y from the free surface), so
-//! the solution carries a weak r² ln r-type singularity at the waterline
-//! and the coefficients converge algebraically but fast in N (measured in
-//! `tests/sections/multipole_sway.rs`).
+//! real), and the corner conditions are incompatible (at infinite
+//! frequency φ = 0 on the surface against ∂φ/∂n = n_y ≠ 0 on the body, a
+//! logarithmic velocity; at finite frequency at second order, φ_yz from
+//! the body ≠ K φ_y from the surface). The solution is therefore singular
+//! at the waterline and the coefficients converge algebraically, as N⁻²
+//! (measured in `tests/sections/multipole_sway.rs`: the differences fall
+//! by ≈4 per doubling of N), not exponentially. The reference functions
+//! ([`sway_roll_multipole_reference`]) remove that leading error by
+//! Richardson extrapolation from N = 64 and 128, leaving ≈1e-6.
+//!
+//! The polygon a panel method should mesh for a comparison is
+//! [`section_polygon`].
 
 use super::conformal::{ConformalMap, SectionMap};
 use super::e1::exp_e1;
@@ -248,6 +255,65 @@ pub fn sway_roll_multipole(
     }
 }
 
+/// The numbers of multipoles of the two solves combined by
+/// [`sway_roll_multipole_reference`] and
+/// [`sway_roll_multipole_infinite_frequency_reference`].
+pub const REFERENCE_TERMS: [usize; 2] = [64, 128];
+
+/// X(∞) ≈ X(2N) + (X(2N) − X(N))/3: the limit of a quantity converging as
+/// N⁻² (the rate of the waterline singularity, module doc).
+fn extrapolate(coarse: f64, fine: f64) -> f64 {
+    fine + (fine - coarse) / 3.0
+}
+
+fn extrapolate_matrix(coarse: &[[f64; 2]; 2], fine: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    let mut out = *fine;
+    for j in 0..2 {
+        for k in 0..2 {
+            out[j][k] = extrapolate(coarse[j][k], fine[j][k]);
+        }
+    }
+    out
+}
+
+/// The exact-reference values: [`sway_roll_multipole`] with 64 and 128
+/// multipoles ([`REFERENCE_TERMS`]) extrapolated to infinitely many by
+/// the N⁻² law the solutions follow (≈1e-6 relative for the semicircle
+/// and the Lewis forms of the tests; about 0.15 s). `residual` is that
+/// of the 128-term solve.
+pub fn sway_roll_multipole_reference(
+    section: &impl SectionMap,
+    omega: f64,
+    water: &Water,
+) -> MultipoleSwayRoll {
+    let [n_coarse, n_fine] = REFERENCE_TERMS;
+    let coarse = sway_roll_multipole(section, omega, water, n_coarse);
+    let fine = sway_roll_multipole(section, omega, water, n_fine);
+    MultipoleSwayRoll {
+        added_mass: extrapolate_matrix(&coarse.added_mass, &fine.added_mass),
+        damping: extrapolate_matrix(&coarse.damping, &fine.damping),
+        damping_far_field: extrapolate_matrix(&coarse.damping_far_field, &fine.damping_far_field),
+        wave_amplitude_ratio: [0, 1]
+            .map(|k| extrapolate(coarse.wave_amplitude_ratio[k], fine.wave_amplitude_ratio[k])),
+        residual: fine.residual,
+    }
+}
+
+/// [`sway_roll_multipole_infinite_frequency`] with 64 and 128 multipoles
+/// extrapolated by the N⁻² law (the semicircle's exact 2ρR²/π to 1e-6).
+pub fn sway_roll_multipole_infinite_frequency_reference(
+    section: &impl SectionMap,
+    water: &Water,
+) -> MultipoleSwayRollInfinite {
+    let [n_coarse, n_fine] = REFERENCE_TERMS;
+    let coarse = sway_roll_multipole_infinite_frequency(section, water, n_coarse);
+    let fine = sway_roll_multipole_infinite_frequency(section, water, n_fine);
+    MultipoleSwayRollInfinite {
+        added_mass: extrapolate_matrix(&coarse.added_mass, &fine.added_mass),
+        residual: fine.residual,
+    }
+}
+
 /// Sway and roll (about the origin) added mass at infinite frequency
 /// (φ = 0 on z = 0) with `terms` multipoles.
 pub fn sway_roll_multipole_infinite_frequency(
@@ -302,11 +368,7 @@ fn normal_velocities(p: [f64; 2], n: [f64; 2]) -> [f64; 2] {
 }
 
 /// Solves the body conditions of both modes by least squares.
-fn solve(
-    form: &ConformalMap,
-    unknowns: usize,
-    basis: &dyn Fn(f64) -> Vec<BasisValue>,
-) -> Solution {
+fn solve(form: &ConformalMap, unknowns: usize, basis: &dyn Fn(f64) -> Vec<BasisValue>) -> Solution {
     let points = 4 * (unknowns + 1);
     let mut a = DMatrix::<Complex64>::zeros(points, unknowns);
     let mut rhs = DMatrix::<Complex64>::zeros(points, 2);
@@ -407,7 +469,8 @@ fn wave_dipole(k: f64, p: [f64; 2]) -> BasisValue {
     let i = Complex64::i();
     // v = −iKZ = w̄: e^v E1(v) = conj(e^w E1(w)), e^v = conj(e^w).
     let (ev, exp_v) = (e.conj(), ew.conj());
-    let d_real = -2.0 / (zc * zc) - 2.0 * i * k / zc + 2.0 * k * k * ev - 2.0 * PI * i * k * k * exp_v;
+    let d_real =
+        -2.0 / (zc * zc) - 2.0 * i * k / zc + 2.0 * k * k * ev - 2.0 * PI * i * k * k * exp_v;
     let d_imaginary = -2.0 * PI * k * k * exp_v;
     let dy = Complex64::new(d_real.re, d_imaginary.re);
     let dz = Complex64::new(-d_real.im, -d_imaginary.im);
@@ -429,7 +492,12 @@ fn free_surface_bracket(form: &ConformalMap, m: usize, zeta: Complex64) -> Compl
 }
 
 /// The dipole, then Re F_m, m = 1 … `terms`, at θ.
-fn finite_frequency_basis(form: &ConformalMap, k: f64, theta: f64, terms: usize) -> Vec<BasisValue> {
+fn finite_frequency_basis(
+    form: &ConformalMap,
+    k: f64,
+    theta: f64,
+    terms: usize,
+) -> Vec<BasisValue> {
     let zeta = Complex64::from_polar(1.0, theta);
     let z = form.map(zeta);
     let dz_dzeta = form.derivative(zeta);
@@ -491,7 +559,13 @@ mod tests {
     #[test]
     fn dipole_gradient_laplace_and_free_surface() {
         let h = 1e-5;
-        for p in [[1.3, -0.2], [0.4, -2.2], [4.0, -0.05], [-0.9, -1.6], [0.01, -1.0]] {
+        for p in [
+            [1.3, -0.2],
+            [0.4, -2.2],
+            [4.0, -0.05],
+            [-0.9, -1.6],
+            [0.01, -1.0],
+        ] {
             let f = |dy: f64, dz: f64| wave_dipole(K, [p[0] + dy, p[1] + dz]).value;
             let d = wave_dipole(K, p);
             let fy = (f(h, 0.0) - f(-h, 0.0)) / (2.0 * h);
@@ -507,7 +581,10 @@ mod tests {
         for y in [-3.0, -0.5, 0.7, 2.0, 9.0] {
             let d = wave_dipole(K, [y, 0.0]);
             let residual = (K * d.value - d.gradient[1]).norm();
-            assert!(residual < 1e-11 * d.value.norm().max(1.0), "{y}: {residual}");
+            assert!(
+                residual < 1e-11 * d.value.norm().max(1.0),
+                "{y}: {residual}"
+            );
         }
     }
 

@@ -13,5 +13,6 @@ mod hull;
 mod irregular;
 mod lid;
 mod multipole;
+mod multipole_sway;
 mod radiation;
 mod rectangle;
