@@ -219,8 +219,14 @@ pub fn section_polygon(section: &impl SectionMap, chords: usize) -> SectionShape
 }
 
 /// Sway and roll (about the origin) radiation with `terms` wave-free
-/// multipoles plus the wave dipole at frequency `omega` (> 0) in deep
-/// water (`water.depth` is not used).
+/// multipoles plus the wave dipole at frequency `omega` (> 0, finite) in
+/// deep water (`water.depth` is not used). `terms` = 32 gives ≈1e-5,
+/// 128 ≈2e-6 (N⁻²); [`sway_roll_multipole_reference`] extrapolates.
+///
+/// For a Lewis form: `sway_roll_multipole(&LewisForm::fit(b, t, σ)?, ω,
+/// &water, 64)`; for a close-fit map of any convex section (e.g. a
+/// rectangle): `sway_roll_multipole(&ConformalMap::fit(&half_contour,
+/// 10)?, ω, &water, 64)`.
 pub fn sway_roll_multipole(
     section: &impl SectionMap,
     omega: f64,
@@ -381,6 +387,18 @@ fn solve(form: &ConformalMap, unknowns: usize, basis: &dyn Fn(f64) -> Vec<BasisV
         for (col, b) in basis(theta).iter().enumerate() {
             a[(row, col)] = b.gradient[0] * n[0] + b.gradient[1] * n[1];
         }
+    }
+    if unknowns == 0 {
+        // No functions (infinite frequency with zero terms): φ = 0, and
+        // the residual is the data's own size.
+        let residual = [(0, 1.0), (1, form.scale.abs().max(f64::MIN_POSITIVE))]
+            .iter()
+            .map(|&(mode, scale)| (rhs.column(mode).norm_squared() / points as f64).sqrt() / scale)
+            .fold(0.0, f64::max);
+        return Solution {
+            coefficients: [Vec::new(), Vec::new()],
+            residual,
+        };
     }
     // Columns scaled to unit norm so the SVD cutoff is relative to each
     // function's own size (the dipole grows like K, the multipoles do not).
@@ -614,5 +632,16 @@ mod tests {
                 assert!((f(-q.conj()).re + f(q).re).abs() < 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn zero_terms_do_not_panic() {
+        let water = Water::deep(1000.0, 9.81);
+        let form = LewisForm::fit(3.0, 1.0, 0.9).expect("Lewis form");
+        let c = sway_roll_multipole_infinite_frequency(&form, &water, 0);
+        assert_eq!(c.added_mass, [[0.0; 2]; 2]);
+        assert!(c.residual > 0.1, "{c:?}");
+        let c = sway_roll_multipole(&form, 1.0, &water, 0);
+        assert!(c.added_mass[SWAY][SWAY].is_finite() && c.residual.is_finite());
     }
 }
