@@ -19,10 +19,16 @@
 //! - `assembly`: which kernel gives each part of a row of the system;
 //! - [`radiation`]: close-fit source solver (heave radiation, any
 //!   symmetric normal velocity) with irregular-frequency removal;
+//! - [`antisymmetric`]: the same for the antisymmetric problems (sway,
+//!   roll and their coupling; any odd normal velocity), deep water;
+//! - [`antisymmetric_excitation`]: sway/roll wave excitation — Froude–Krylov
+//!   on the exact contour, Haskind, direct beam-sea diffraction;
 //! - [`solver`]: default numerics (nested meshes + Richardson);
 //! - [`lewis`], [`conformal`], [`multipole`]: Lewis forms, close-fit
 //!   conformal maps (e.g. of rectangles) and the Ursell–Tasai multipole
 //!   method on them, the independent second solver;
+//! - [`multipole_antisymmetric`]: sway and roll by antisymmetric
+//!   multipoles on the same maps (reference for the horizontal problem);
 //! - [`eigenfunction`]: heave of a rectangle in finite depth by matched
 //!   eigenfunction expansions (reference for finite-depth solvers);
 //! - [`froude_krylov`]: F(x) on the exact contour and the Smith depth;
@@ -31,6 +37,8 @@
 //! - [`multipole_hull`]: all stations by multipoles on close-fit maps
 //!   (`springing sections --method multipole`).
 
+pub mod antisymmetric;
+pub mod antisymmetric_excitation;
 mod assembly;
 pub mod conformal;
 pub mod diffraction;
@@ -46,6 +54,7 @@ pub(crate) mod influence;
 pub mod lewis;
 pub(crate) mod lid_block;
 pub mod multipole;
+pub mod multipole_antisymmetric;
 pub mod multipole_hull;
 pub(crate) mod panel;
 pub mod radiation;

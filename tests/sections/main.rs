@@ -13,5 +13,7 @@ mod hull;
 mod irregular;
 mod lid;
 mod multipole;
+mod multipole_sway;
 mod radiation;
 mod rectangle;
+mod sway_roll;
