@@ -154,6 +154,14 @@ pub struct FatigueLocationTable {
     pub x: f64,
     /// Section modulus, m³.
     pub section_modulus: f64,
+    /// Transverse position y of the point, m (to port +; default 0).
+    pub y: Option<f64>,
+    /// Horizontal section modulus I_z/|y| at the point, m³.
+    pub horizontal_section_modulus: Option<f64>,
+    /// Sectorial coordinate ω of the point (about the shear centre), m².
+    pub sectorial_coordinate: Option<f64>,
+    /// Warping constant I_w of the section, m⁶.
+    pub warping_constant: Option<f64>,
 }
 
 /// `[[condition]]`.
@@ -255,6 +263,31 @@ pub struct StructureTable {
     /// `[structure.damping]`.
     #[serde(default)]
     pub damping: DampingTable,
+    /// `[structure.horizontal]`: horizontal bending and torsion (optional).
+    pub horizontal: Option<HorizontalTable>,
+}
+
+/// `[structure.horizontal]`: the girder's horizontal bending and torsion on
+/// the structure stations (docs/ship-format.md).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HorizontalTable {
+    /// EI_z(x), N m².
+    pub bending_stiffness: Vec<f64>,
+    /// kGA_y(x), N.
+    pub shear_stiffness: Vec<f64>,
+    /// GJ(x), N m².
+    pub torsional_stiffness: Vec<f64>,
+    /// EI_w(x), N m⁴ (default 0: St Venant torsion only).
+    pub warping_stiffness: Option<Vec<f64>>,
+    /// i_x(x) about the slice's centre of mass, kg m.
+    pub roll_inertia_per_length: Vec<f64>,
+    /// I_z(x), kg m (default: the vertical rotary inertia I_y).
+    pub rotary_inertia_per_length: Option<Vec<f64>>,
+    /// z_g above the baseline, m: one value or one per station.
+    pub centre_of_mass_height: ScalarOrList,
+    /// z_s above the baseline, m: one value or one per station.
+    pub shear_centre_height: ScalarOrList,
 }
 
 /// `[[structure.point_mass]]`.
@@ -268,6 +301,15 @@ pub struct PointMassTable {
     /// Rotary inertia about the y axis, kg m² (default 0).
     #[serde(default)]
     pub rotary_inertia: f64,
+    /// Height of its centre of mass above the baseline, m (default: the
+    /// girder's `centre_of_mass_height` there; horizontal problem only).
+    pub height: Option<f64>,
+    /// Roll inertia about its own centre of mass, kg m² (default 0).
+    #[serde(default)]
+    pub roll_inertia: f64,
+    /// Rotary inertia about the vertical axis, kg m² (default:
+    /// `rotary_inertia`).
+    pub yaw_inertia: Option<f64>,
 }
 
 /// `[structure.damping]`.
@@ -314,6 +356,11 @@ pub struct AnalysisTable {
     pub resonant_modes: Option<usize>,
     /// Probability per cycle of the long-term extremes (default 1e-8).
     pub long_term_probability: Option<f64>,
+    /// Flexible horizontal/torsional dry modes (default 6).
+    pub horizontal_modes: Option<usize>,
+    /// Viscous roll damping as a fraction of critical of the rigid roll
+    /// (default 0.05).
+    pub roll_damping_ratio: Option<f64>,
 }
 
 /// A keyword field read as a string and matched by

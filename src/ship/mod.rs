@@ -12,6 +12,7 @@ pub mod depth;
 mod distribution;
 mod file;
 mod frequencies;
+mod horizontal;
 mod hull;
 mod messages;
 mod plausibility;
@@ -21,11 +22,13 @@ mod validate;
 
 pub use distribution::{LinearPiece, PiecewiseLinear};
 pub use frequencies::FrequencyGrid;
+pub use horizontal::{HorizontalPointMass, HorizontalStructure};
 pub use hull::{Hull, Station};
 pub use plausibility::{Balance, FOOT, STEEL_YOUNGS_MODULUS};
 pub use route::{Area, Cell, Operating, Route, DEFAULT_LONG_TERM_PROBABILITY, HOURS_PER_YEAR};
 pub use seas::{
-    ittc_peak_to_zero_crossing, Fatigue, FatigueLocation, SeaState, SnCurve, SpectrumShape,
+    ittc_peak_to_zero_crossing, Fatigue, FatigueLocation, LateralStressPoint, SeaState, SnCurve,
+    SpectrumShape,
 };
 
 use crate::error::InputError;
@@ -41,6 +44,8 @@ pub const DEFAULT_GRAVITY: f64 = 9.81;
 pub const DEFAULT_EQUILIBRIUM_TOLERANCE: f64 = 0.01;
 /// Default number of encounter frequencies of the section solves.
 pub const DEFAULT_SECTION_FREQUENCIES: usize = 32;
+/// Default viscous roll damping (fraction of critical of the rigid roll).
+pub const DEFAULT_ROLL_DAMPING_RATIO: f64 = 0.05;
 /// Largest structural damping ratio accepted (a fraction of critical).
 pub const MAX_DAMPING_RATIO: f64 = 0.2;
 
@@ -147,6 +152,8 @@ pub struct Structure {
     pub point_masses: Vec<PointMass>,
     /// Structural damping.
     pub damping: ModalDamping,
+    /// Horizontal bending and torsion (`[structure.horizontal]`), if given.
+    pub horizontal: Option<HorizontalStructure>,
 }
 
 /// A concentrated mass on the hull girder.
@@ -201,6 +208,11 @@ pub struct Analysis {
     /// Flexible modes (from the 2-node up) whose wet resonances the default
     /// wave-frequency grid covers and a grid of the file is checked for.
     pub resonant_modes: usize,
+    /// Number of flexible horizontal/torsional dry modes.
+    pub horizontal_modes: usize,
+    /// Viscous roll damping, a fraction of critical of the rigid roll
+    /// (docs/theory.md §11.4).
+    pub roll_damping_ratio: f64,
 }
 
 impl Structure {

@@ -69,6 +69,23 @@ pub struct FatigueLocation {
     pub x: f64,
     /// Section modulus Z, m³ (stress = K M / Z).
     pub section_modulus: f64,
+    /// The horizontal-bending and warping stress factors of the point
+    /// (docs/theory.md §11.8); `None` at the midship location of
+    /// `[fatigue]` and where the file gives none of them.
+    pub lateral: Option<LateralStressPoint>,
+}
+
+/// Where a fatigue point sits in the section, for the stresses of the
+/// horizontal problem (docs/theory.md §11.8):
+/// σ = K [M_v/Z + sgn(y) M_h/Z_h + B_w ω/I_w].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralStressPoint {
+    /// y, m (to port +).
+    pub y: f64,
+    /// Z_h = I_z/|y|, m³ (None: no horizontal bending stress).
+    pub horizontal_section_modulus: Option<f64>,
+    /// ω/I_w, 1/m⁴ (0 without warping data).
+    pub warping_factor: f64,
 }
 
 /// Fatigue assessment data.
@@ -339,6 +356,7 @@ pub(super) fn fatigue(
         name: "midship".to_string(),
         x: midship,
         section_modulus: raw.section_modulus,
+        lateral: None,
     }];
     for (i, l) in raw.location.iter().enumerate() {
         let a = c.check(
@@ -361,10 +379,13 @@ pub(super) fn fatigue(
             c.push(&format!("location[{i}].name"), "\"\"", "a non-empty name");
         }
         ok &= a && b;
+        let lateral = lateral_stress_point(l, i, &mut c);
+        ok &= lateral.is_ok();
         locations.push(FatigueLocation {
             name: l.name.clone(),
             x: l.x,
             section_modulus: l.section_modulus,
+            lateral: lateral.unwrap_or(None),
         });
     }
     ok.then_some(Fatigue {
@@ -377,4 +398,86 @@ pub(super) fn fatigue(
         stress_concentration: k,
         locations,
     })
+}
+
+/// The lateral stress fields of `[[fatigue.location]]` entry `i`: y finite,
+/// Z_h in (0, 1e4] m³, ω finite with a positive I_w, I_w only with ω;
+/// `Ok(None)` when the entry gives none of them, `Err(())` after recording
+/// a problem.
+fn lateral_stress_point(
+    l: &super::file::FatigueLocationTable,
+    i: usize,
+    c: &mut Fields,
+) -> Result<Option<LateralStressPoint>, ()> {
+    if l.y.is_none()
+        && l.horizontal_section_modulus.is_none()
+        && l.sectorial_coordinate.is_none()
+        && l.warping_constant.is_none()
+    {
+        return Ok(None);
+    }
+    let y = l.y.unwrap_or(0.0);
+    let mut ok = c.check(
+        &format!("location[{i}].y"),
+        y,
+        &|v| v.abs() <= 200.0,
+        "a transverse position in m from the centreplane (to port +), |y| <= 200",
+    );
+    if let Some(z) = l.horizontal_section_modulus {
+        ok &= c.check(
+            &format!("location[{i}].horizontal_section_modulus"),
+            z,
+            &|v| v > 0.0 && v <= 1e4,
+            "a horizontal section modulus I_z/|y| in m3, 0 < Z_h <= 1e4",
+        );
+    } else if y != 0.0 {
+        ok = false;
+        c.push(
+            &format!("location[{i}].horizontal_section_modulus"),
+            "missing",
+            "the horizontal section modulus I_z/|y| of a point off the centreplane (y given)",
+        );
+    }
+    let warping_factor = match (l.sectorial_coordinate, l.warping_constant) {
+        (None, None) => 0.0,
+        (Some(w), Some(iw)) => {
+            ok &= c.check(
+                &format!("location[{i}].sectorial_coordinate"),
+                w,
+                &|v| v.abs() <= 1e4,
+                "a sectorial coordinate in m2, |omega| <= 1e4",
+            );
+            ok &= c.check(
+                &format!("location[{i}].warping_constant"),
+                iw,
+                &|v| v > 0.0,
+                "a warping constant I_w > 0 in m6",
+            );
+            w / iw
+        }
+        (Some(w), None) => {
+            c.push(
+                &format!("location[{i}].warping_constant"),
+                "missing",
+                &format!("the section's warping constant I_w (m6) with sectorial_coordinate = {w}"),
+            );
+            return Err(());
+        }
+        (None, Some(iw)) => {
+            c.push(
+                &format!("location[{i}].sectorial_coordinate"),
+                "missing",
+                &format!("the point's sectorial coordinate (m2) with warping_constant = {iw}"),
+            );
+            return Err(());
+        }
+    };
+    if !ok {
+        return Err(());
+    }
+    Ok(Some(LateralStressPoint {
+        y,
+        horizontal_section_modulus: l.horizontal_section_modulus,
+        warping_factor,
+    }))
 }

@@ -3,7 +3,7 @@
 use super::super::file::{AnalysisTable, ConditionTable};
 use super::super::{
     Analysis, Condition, FrequencyGrid, DEFAULT_ELEMENTS, DEFAULT_EQUILIBRIUM_TOLERANCE,
-    DEFAULT_FLEXIBLE_MODES, DEFAULT_SECTION_FREQUENCIES,
+    DEFAULT_FLEXIBLE_MODES, DEFAULT_ROLL_DAMPING_RATIO, DEFAULT_SECTION_FREQUENCIES,
 };
 use super::{check_elements, check_flexible_modes, Problems};
 use crate::error::FieldError;
@@ -63,6 +63,17 @@ pub(super) fn analysis(a: &AnalysisTable, p: &mut Problems) -> Analysis {
             ),
         );
     }
+    let horizontal_modes = a.horizontal_modes.unwrap_or(DEFAULT_FLEXIBLE_MODES);
+    if let Err(e) = check_flexible_modes(horizontal_modes, "analysis.horizontal_modes") {
+        p.0.push(e);
+    }
+    let roll_damping_ratio = a.roll_damping_ratio.unwrap_or(DEFAULT_ROLL_DAMPING_RATIO);
+    p.check(
+        "analysis.roll_damping_ratio",
+        roll_damping_ratio,
+        |v| (0.0..=0.5).contains(&v),
+        "a fraction of critical roll damping from 0 to 0.5 (bilge keels and eddies typically give 0.03-0.10; 5 % is 0.05)",
+    );
     Analysis {
         elements,
         flexible_modes,
@@ -72,6 +83,8 @@ pub(super) fn analysis(a: &AnalysisTable, p: &mut Problems) -> Analysis {
         section_frequencies,
         refine_resonances: a.refine_resonances.unwrap_or(true),
         resonant_modes,
+        horizontal_modes,
+        roll_damping_ratio,
     }
 }
 

@@ -6,6 +6,7 @@
 //! equilibrium.
 
 mod analysis;
+mod horizontal;
 mod structure;
 
 pub(super) use analysis::speed_and_heading;
@@ -139,6 +140,7 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
     let point_masses = structure::point_masses(st, &stations, &mut p);
     let analysis = analysis::analysis(&raw.analysis, &mut p);
     let damping = structure::damping(st, analysis.flexible_modes, &mut p);
+    let horizontal = horizontal::horizontal(st, &mut p);
     if stations.shape_ok && stations.valid && values_ok {
         structure::total_mass(st, &point_masses, &mut p);
     }
@@ -199,6 +201,7 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
             shear_stiffness: dist(&st.shear_stiffness),
             point_masses,
             damping,
+            horizontal,
         },
         analysis,
         hull,
