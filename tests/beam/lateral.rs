@@ -566,12 +566,12 @@ fn rigid_roll_is_about_an_axis_through_the_centre_of_mass() {
 /// Test 6. Modal loads of the coupled stepped ship with a point mass.
 /// (a) Free ends: |M_z|, |Q_y|, |T|, |B_w| at both ends below 1e-6 of the
 /// largest nodal value of each (element equilibrium leaves only the
-/// eigen-solver's residual, measured ≤ 1e-9). (b) Equilibrium at cuts (a
+/// eigen-solver's residual, measured ≈1e-11). (b) Equilibrium at cuts (a
 /// node and two points inside elements): Q_y(x) = −ω² ∫ m (v − eφ) dx,
 /// T(x) = ω² ∫ [m e (v − eφ) − i_x φ] dx, M_z(x) = ∫ (Q_y + ω² I_z θ) dx
 /// from the aft end (point masses aft of the cut included), by composite
 /// Simpson on the interpolated mode, relative to the largest nodal value
-/// 1e-3 (acceptance; measured ≈1e-7). (c) Normalisation: v(x_F) = 1 for
+/// 1e-3 (acceptance; measured ≈1e-9). (c) Normalisation: v(x_F) = 1 for
 /// horizontal, φ(x_F) = 1 for torsional modes.
 #[test]
 fn modal_loads_vanish_at_free_ends_and_satisfy_equilibrium() {

@@ -46,10 +46,12 @@
 //! state (v, θ, φ, φ') at x = 0 the natural frequencies are the roots of the
 //! 4×4 determinant (3×3 without warping) of the force rows of the total
 //! transfer matrix against the kinematic columns. The roots are bracketed by
-//! sign changes on a fine ω grid and bisected to the last bit (ω relative
-//! 1e-15; the determinant itself is accurate to ≈1e-9 relative for the
-//! highest roots used, which bounds the root error far below the 1e-4 of
-//! the tests). When e = 0 the system is block-diagonal and [`Subsystem`]
+//! sign changes on a fine ω grid and bisected to the last bit (bracket
+//! width ≈1e-16 relative). Checks of the reference itself: the closed-form
+//! St Venant roots to 1e-12 and the free–free Euler–Bernoulli roots (also
+//! as pure warping torsion) to 1e-8, the 8-digit table's accuracy (test
+//! below); the bending block agrees with the vertical Timoshenko reference
+//! of [`super::reference`] to 2e-14 (`lateral.rs`, test 1). When e = 0 the system is block-diagonal and [`Subsystem`]
 //! selects the bending or the torsion block alone.
 
 /// A piece of the beam, aft to forward.

@@ -174,8 +174,9 @@ impl LateralBeam {
     }
 
     /// A global vector with v, θ, φ, φ' = the given functions at every node
-    /// and zero bubbles (exact for v linear, θ constant and φ cubic… here
-    /// used for the rigid modes: v linear, θ and φ constant, φ' = 0).
+    /// and zero bubbles: it interpolates exactly any v linear, θ linear and
+    /// φ cubic per element (used for the rigid modes: v linear, θ and φ
+    /// constant, φ' = 0).
     pub fn nodal_vector(
         &self,
         lateral: impl Fn(f64) -> f64,
