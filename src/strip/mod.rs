@@ -17,6 +17,7 @@
 pub mod coefficients;
 pub mod diffraction;
 pub mod excitation;
+pub mod lateral;
 pub mod quadrature;
 pub mod radiation;
 pub mod restoring;

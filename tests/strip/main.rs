@@ -3,6 +3,7 @@
 mod convergence;
 mod diffraction;
 mod excitation;
+mod lateral;
 mod properties;
 mod radiation;
 mod restoring;
