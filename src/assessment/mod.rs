@@ -39,6 +39,7 @@ pub mod checks;
 pub mod depth_study;
 pub mod depths;
 pub mod grid;
+pub mod lateral;
 pub mod plan;
 pub mod resources;
 pub mod route;
@@ -130,6 +131,10 @@ pub struct ConditionResult {
     pub water_depth: Option<f64>,
     /// The response in the mean wave direction.
     pub response: ConditionResponse,
+    /// The lateral response in the mean wave direction, on the same wave
+    /// frequencies (None without the lateral problem at this depth; an
+    /// entry is None where the lateral system was singular).
+    pub lateral: Option<Vec<Option<crate::response::lateral::LateralFrequencyResponse>>>,
     /// The wave-frequency grid of the mean direction, before refinement.
     pub wave_grid: WaveGrid,
     /// Per sea state.
@@ -176,10 +181,27 @@ pub struct Assessment {
     pub conditions: Vec<ConditionResult>,
     /// The route assessment, if the file has a route.
     pub route: Option<route::RouteResult>,
+    /// The horizontal plane and torsion (with `[structure.horizontal]`).
+    pub lateral: Option<LateralSummary>,
     /// Stage timings (not part of the reports: they differ run to run).
     pub timings: Timings,
     /// Warnings for stderr and the summary.
     pub warnings: Vec<String>,
+}
+
+/// What a run reports of the lateral problem (docs/theory.md §11).
+pub struct LateralSummary {
+    /// The lateral dry modes.
+    pub modes: crate::beam::lateral::LateralModes,
+    /// The wet lateral modes at the run's own depth (empty when the lateral
+    /// problem was not solved there).
+    pub wet: Vec<crate::response::lateral::LateralWetMode>,
+    /// The natural roll frequency and the roll damping.
+    pub roll: Option<crate::response::lateral::RollDamping>,
+    /// Cut positions of the lateral loads, m from the AP.
+    pub cuts: Vec<f64>,
+    /// Index of the midship cut.
+    pub midship_cut: usize,
 }
 
 /// Stage 1b: the dry modes of the hull girder.
@@ -373,7 +395,14 @@ impl Assessment {
 
         let t = Instant::now();
         let modes = dry_modes(ship)?;
+        let lateral_modes = lateral::lateral_modes(ship)?;
         timings.dry_modes = t.elapsed().as_secs_f64();
+        let mut lateral_own: Option<(
+            Vec<crate::response::lateral::LateralWetMode>,
+            Option<crate::response::lateral::RollDamping>,
+            Vec<f64>,
+            usize,
+        )> = None;
 
         let draft = ship.hull_or_error()?.draft;
         let mut own = None;
@@ -446,9 +475,80 @@ impl Assessment {
                 });
                 timings.responses += t.elapsed().as_secs_f64();
 
+                // The lateral problem: deep water only (docs/theory.md §11.9).
+                let mut lateral_responses = None;
+                let mut lateral_cuts = Vec::new();
+                if let Some(lm) = &lateral_modes {
+                    if at.water.is_deep() {
+                        let t = Instant::now();
+                        let sway_roll = lateral::lateral_sections(
+                            at,
+                            &frequencies.omega,
+                            &options.section_solver,
+                        )?;
+                        timings.sections += t.elapsed().as_secs_f64();
+                        let t = Instant::now();
+                        let cuts = lateral_cut_positions(ship, &model);
+                        let lateral_model = lateral::lateral_model(at, lm, &sway_roll, &cuts)?;
+                        timings.strip_and_wet_modes += t.elapsed().as_secs_f64();
+                        match lateral_model {
+                            Some(lateral_model) => {
+                                let t = Instant::now();
+                                lateral_responses = Some(lateral::lateral_responses(
+                                    &lateral_model,
+                                    &model,
+                                    &responses,
+                                ));
+                                timings.responses += t.elapsed().as_secs_f64();
+                                lateral_cuts = ship
+                                    .fatigue
+                                    .as_ref()
+                                    .map(|f| {
+                                        f.locations
+                                            .iter()
+                                            .map(|l| lateral_model.cut_near(l.x))
+                                            .collect()
+                                    })
+                                    .unwrap_or_default();
+                                if g == 0 {
+                                    let midship = lateral_model.cut_near(0.5 * ship.length_pp);
+                                    lateral_own = Some((
+                                        lateral_model.wet.clone(),
+                                        Some(lateral_model.roll),
+                                        cuts.clone(),
+                                        midship,
+                                    ));
+                                }
+                            }
+                            None => push_once(
+                                &mut warnings,
+                                "the rigid roll has no positive restoring (GM <= 0): the horizontal plane and torsion are not solved".to_string(),
+                            ),
+                        }
+                    } else {
+                        push_once(&mut warnings, format!(
+                            "the horizontal plane and torsion are solved in deep water only: the stresses{} include vertical bending only (docs/theory.md §11.9)",
+                            depths::at_depth_words(&groups, g)
+                        ));
+                    }
+                }
+                let lateral_stress =
+                    lateral_responses
+                        .as_ref()
+                        .map(|r| statistics::LateralStress {
+                            responses: r,
+                            cuts: lateral_cuts.clone(),
+                        });
+
                 let t = Instant::now();
-                let statistics =
-                    statistics::SeaStatistics::new(at, &modes, &model, &group.plan, &responses);
+                let statistics = statistics::SeaStatistics::new(
+                    at,
+                    &modes,
+                    &model,
+                    &group.plan,
+                    &responses,
+                    lateral_stress.as_ref(),
+                );
                 let results: Vec<ConditionResult> = group
                     .plan
                     .conditions
@@ -458,6 +558,7 @@ impl Assessment {
                         ConditionResult {
                             water_depth: group.water_depth,
                             response: responses[main].clone(),
+                            lateral: lateral_responses.as_ref().map(|r| r[main].clone()),
                             wave_grid: WaveGrid::of(&grids.omega[main], grids.source),
                             sea_states: statistics.condition(c),
                         }
@@ -498,6 +599,17 @@ impl Assessment {
         timings.statistics += t.elapsed().as_secs_f64();
 
         let own = own.expect("the run's own depth is group 0");
+        let lateral = lateral_modes.map(|modes| {
+            let (wet, roll, cuts, midship_cut) =
+                lateral_own.unwrap_or((Vec::new(), None, Vec::new(), 0));
+            LateralSummary {
+                modes,
+                wet,
+                roll,
+                cuts,
+                midship_cut,
+            }
+        });
         Ok(Assessment {
             ship: ship.clone(),
             modes,
@@ -512,10 +624,23 @@ impl Assessment {
             estimate,
             conditions,
             route,
+            lateral,
             timings,
             warnings,
         })
     }
+}
+
+/// Where the lateral loads are evaluated: the vertical model's cuts (every
+/// hull station, midship, the fatigue locations' nearest) on the beam.
+fn lateral_cut_positions(ship: &Ship, model: &ResponseModel) -> Vec<f64> {
+    let mut cuts = model.summation.cuts.clone();
+    if let Some(f) = &ship.fatigue {
+        cuts.extend(f.locations.iter().map(|l| l.x));
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    cuts
 }
 
 /// What one depth group leaves for the assessment.

@@ -6,11 +6,12 @@ use super::grid;
 use super::plan::Plan;
 use super::SPRINGING_BAND_START;
 use crate::beam::DryModes;
+use crate::response::lateral::LateralFrequencyResponse;
 use crate::response::model::{ConditionResponse, ResponseModel};
 use crate::seas::fatigue::{dirlik_damage_rate, narrow_band_damage_rate};
 use crate::seas::spectrum::{spreading, WaveSpectrum};
 use crate::seas::statistics::{DirectionalSpectrum, ResponseSpectrum, Statistics};
-use crate::ship::{Condition, SeaState, Ship};
+use crate::ship::{Condition, Fatigue, SeaState, Ship};
 use num_complex::Complex64;
 
 /// Fatigue at one location in one sea state.
@@ -86,23 +87,76 @@ pub struct ShortTerm {
     pub fatigue: Vec<DamageRates>,
 }
 
-/// Heave, bow acceleration and the bending moment at every cut of one
-/// direction's response, per frequency.
+/// Heave, bow acceleration, the bending moment at every cut of one
+/// direction's response and the stress moment at every fatigue location,
+/// per frequency.
 struct Transfer {
     heave: Vec<Complex64>,
     bow_acceleration: Vec<Complex64>,
     bending_moment: Vec<Vec<Complex64>>,
+    /// Per fatigue location, Z σ/K: the vertical bending moment plus, with
+    /// the lateral problem, Z [sgn(y) M_z/Z_h + B_w ω/I_w]
+    /// (docs/theory.md §11.8), N m.
+    stress_moment: Vec<Vec<Complex64>>,
+}
+
+/// The lateral responses a run adds to the stresses: per direction, per
+/// wave frequency (None where the lateral system was singular), and the
+/// lateral model's cut of every fatigue location.
+pub struct LateralStress<'a> {
+    /// Per direction (as the vertical responses), per wave frequency.
+    pub responses: &'a [Vec<Option<LateralFrequencyResponse>>],
+    /// The lateral cut of every `[fatigue]` location.
+    pub cuts: Vec<usize>,
 }
 
 impl Transfer {
-    fn new(response: &ConditionResponse, modes: &DryModes, cuts: usize) -> Transfer {
+    fn new(
+        response: &ConditionResponse,
+        modes: &DryModes,
+        cuts: usize,
+        fatigue: Option<(&Fatigue, &[usize])>,
+        lateral: Option<(&[Option<LateralFrequencyResponse>], &[usize])>,
+    ) -> Transfer {
         let bow = modes.x()[modes.x().len() - 1];
+        let bending_moment: Vec<Vec<Complex64>> = (0..cuts)
+            .map(|c| response.bending_moment(c, true))
+            .collect();
+        let stress_moment = fatigue.map_or_else(Vec::new, |(f, fatigue_cuts)| {
+            f.locations
+                .iter()
+                .zip(fatigue_cuts)
+                .enumerate()
+                .map(|(i, (loc, &cut))| {
+                    let vertical = bending_moment[cut].clone();
+                    match (loc.lateral, lateral) {
+                        (Some(point), Some((responses, lateral_cuts))) => {
+                            let c = lateral_cuts[i];
+                            let horizontal = point
+                                .horizontal_section_modulus
+                                .map_or(0.0, |z_h| point.y.signum() * loc.section_modulus / z_h);
+                            let warping = loc.section_modulus * point.warping_factor;
+                            vertical
+                                .iter()
+                                .zip(responses)
+                                .map(|(m, l)| {
+                                    l.as_ref().map_or(*m, |l| {
+                                        m + horizontal * l.horizontal_moment[c]
+                                            + warping * l.bimoment[c]
+                                    })
+                                })
+                                .collect()
+                        }
+                        _ => vertical,
+                    }
+                })
+                .collect()
+        });
         Transfer {
             heave: response.coordinate(modes.heave()),
             bow_acceleration: response.acceleration_at(modes, bow),
-            bending_moment: (0..cuts)
-                .map(|c| response.bending_moment(c, true))
-                .collect(),
+            bending_moment,
+            stress_moment,
         }
     }
 }
@@ -166,26 +220,37 @@ impl<'a> SeaStatistics<'a> {
         model: &ResponseModel,
         plan: &'a Plan,
         responses: &'a [ConditionResponse],
+        lateral: Option<&LateralStress>,
     ) -> SeaStatistics<'a> {
         let wet2 = model
             .wet
             .iter()
             .find(|w| w.kind.is_two_node())
             .map(|w| w.omega);
+        let fatigue_cuts: Vec<usize> = ship
+            .fatigue
+            .as_ref()
+            .map(|f| f.locations.iter().map(|l| model.cut_near(l.x)).collect())
+            .unwrap_or_default();
         SeaStatistics {
             ship,
             responses,
             plan,
             transfers: responses
                 .iter()
-                .map(|r| Transfer::new(r, modes, model.summation.cuts.len()))
+                .enumerate()
+                .map(|(d, r)| {
+                    Transfer::new(
+                        r,
+                        modes,
+                        model.summation.cuts.len(),
+                        ship.fatigue.as_ref().map(|f| (f, fatigue_cuts.as_slice())),
+                        lateral.map(|l| (l.responses[d].as_slice(), l.cuts.as_slice())),
+                    )
+                })
                 .collect(),
             midship_cut: model.cut_near(0.5 * ship.length_pp),
-            fatigue_cuts: ship
-                .fatigue
-                .as_ref()
-                .map(|f| f.locations.iter().map(|l| model.cut_near(l.x)).collect())
-                .unwrap_or_default(),
+            fatigue_cuts,
             cut_x: model.summation.cuts.clone(),
             band: (
                 SPRINGING_BAND_START * wet2.unwrap_or(f64::INFINITY),
@@ -246,7 +311,9 @@ impl<'a> SeaStatistics<'a> {
             bending_moment: vbm.moments(),
             bending_moment_wave_frequency: vbm.filtered(self.band, false).moments(),
             fatigue: self
-                .fatigue(&moment)
+                .fatigue(&|l: usize| {
+                    self.spectrum(&waves, &move |t: &Transfer| &t.stress_moment[l])
+                })
                 .into_iter()
                 .map(|f| DamageRates {
                     narrow_band: f.narrow_band,
@@ -289,12 +356,12 @@ impl<'a> SeaStatistics<'a> {
             heave: part(&|t: &Transfer| &t.heave).statistics(sea.duration),
             bow_acceleration: part(&|t: &Transfer| &t.bow_acceleration).statistics(sea.duration),
             wave_coverage: coverage,
-            fatigue: self.fatigue(&moment),
+            fatigue: self.fatigue(&|l: usize| part(&move |t: &Transfer| &t.stress_moment[l])),
         }
     }
 
-    /// Fatigue at every location of `[fatigue]` from the bending-moment
-    /// spectra `moment(cut)`.
+    /// Fatigue at every location of `[fatigue]` from the spectra of its
+    /// stress moment Z σ/K, `moment(location)`.
     fn fatigue(&self, moment: &dyn Fn(usize) -> ResponseSpectrum) -> Vec<LocationFatigue> {
         let Some(f) = &self.ship.fatigue else {
             return Vec::new();
@@ -302,8 +369,9 @@ impl<'a> SeaStatistics<'a> {
         f.locations
             .iter()
             .zip(&self.fatigue_cuts)
-            .map(|(loc, &cut)| {
-                let s = moment(cut).scaled(f.stress_concentration / loc.section_modulus / 1e6);
+            .enumerate()
+            .map(|(l, (loc, &cut))| {
+                let s = moment(l).scaled(f.stress_concentration / loc.section_modulus / 1e6);
                 let m = s.moments();
                 let dirlik = dirlik_damage_rate(&f.sn_curve, m) * 3600.0;
                 let wave_only = s.filtered(self.band, false).moments();

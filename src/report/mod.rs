@@ -5,6 +5,7 @@
 pub mod check;
 pub mod coefficients;
 pub mod heat_map;
+pub mod lateral;
 pub mod modes;
 pub mod plots;
 pub mod route;

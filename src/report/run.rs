@@ -29,7 +29,7 @@ fn complex(v: &[Complex64]) -> Value {
 }
 
 /// "14 kn, 150°", with ", h = 19 m" for a condition in finite depth.
-fn condition_label(c: &ConditionResult) -> String {
+pub(crate) fn condition_label(c: &ConditionResult) -> String {
     let r = &c.response;
     match c.water_depth {
         Some(h) => format!(
@@ -216,6 +216,9 @@ pub fn results_json(a: &Assessment) -> Value {
             "conditions": conditions,
         }),
     );
+    if let (Some(lateral), Some(map)) = (super::lateral::results_json(a), doc.as_object_mut()) {
+        map.insert("lateral".into(), lateral);
+    }
     if let (Some(r), Some(map)) = (&a.route, doc.as_object_mut()) {
         map.insert("route".into(), json!(r));
         if let Some(units) = map.get_mut("units").and_then(|u| u.as_object_mut()) {
@@ -748,6 +751,7 @@ pub fn summary(a: &Assessment) -> String {
     super::route::assumptions(&mut s, a);
     principal_data(&mut s, a);
     natural_frequencies(&mut s, a);
+    super::lateral::summary(&mut s, a);
     peak_responses(&mut s, a);
     irregular_seas(&mut s, a);
     super::route::details(&mut s, a);
@@ -1175,6 +1179,23 @@ pub fn outputs(a: &Assessment) -> Result<Vec<OutputFile>, PlotError> {
                 Ok(file(format!("spectra_{i}.svg"), spectra_plot(a, i)?))
             }));
         }
+    }
+    for i in 0..a.conditions.len() {
+        if super::lateral::transfer(a, i).is_none() {
+            continue;
+        }
+        jobs.push(Box::new(move || {
+            Ok(file(
+                format!("lateral_rao_{i}.csv"),
+                super::lateral::rao_csv(a, i).unwrap_or_default(),
+            ))
+        }));
+        jobs.push(Box::new(move || {
+            Ok(file(
+                format!("lateral_{i}.svg"),
+                super::lateral::plot(a, i).unwrap_or_else(|| Ok(String::new()))?,
+            ))
+        }));
     }
     if let Some(r) = &a.route {
         jobs.push(Box::new(move || {

@@ -20,6 +20,7 @@
 //! - [`refinement`]: wave frequencies that resolve the resonance peaks;
 //! - [`model`]: the whole-ship response model and one condition's response.
 
+pub mod lateral;
 pub mod loads;
 pub mod model;
 pub mod refinement;

@@ -52,6 +52,27 @@ impl ModalStructure {
         s
     }
 
+    /// From generalized masses a_rr, dry frequencies ω_r and damping
+    /// ratios ζ_r given mode by mode (the lateral modes, docs/theory.md
+    /// §11.6).
+    pub fn from_diagonal(generalized_mass: &[f64], omega: &[f64], ratio: &[f64]) -> ModalStructure {
+        ModalStructure {
+            generalized_mass: generalized_mass.to_vec(),
+            stiffness: generalized_mass
+                .iter()
+                .zip(omega)
+                .map(|(a, w)| w * w * a)
+                .collect(),
+            structural_damping: generalized_mass
+                .iter()
+                .zip(omega)
+                .zip(ratio)
+                .map(|((a, w), z)| 2.0 * z * w * a)
+                .collect(),
+            damping_ratio: ratio.to_vec(),
+        }
+    }
+
     /// Number of modes.
     pub fn modes(&self) -> usize {
         self.generalized_mass.len()

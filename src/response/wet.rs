@@ -56,18 +56,19 @@ fn eigen(m: &DMatrix<f64>, k: &DMatrix<f64>) -> Option<(Vec<f64>, DMatrix<f64>)>
     Some((e.eigenvalues.iter().copied().collect(), v))
 }
 
-/// λ_r(ω) and its eigenvector: the pair dominated by dry mode r.
+/// λ_r(ω) and its eigenvector: the pair dominated by dry mode r, with the
+/// generalized added mass A(ω) of `added_mass`.
 fn dominant(
     structure: &ModalStructure,
-    model: &StripModel,
+    added_mass: &dyn Fn(f64) -> DMatrix<f64>,
     restoring: &DMatrix<f64>,
     r: usize,
     omega: f64,
 ) -> Option<(f64, Vec<f64>, f64)> {
     let n = structure.modes();
-    let rad = model.radiation(omega, 0.0);
+    let added = added_mass(omega);
     let m = DMatrix::from_fn(n, n, |i, j| {
-        rad.added_mass[(i, j)]
+        added[(i, j)]
             + if i == j {
                 structure.generalized_mass[i]
             } else {
@@ -93,6 +94,65 @@ fn dominant(
     ))
 }
 
+/// A root of λ_r(ω) − ω² (module doc) by the secant method from `start`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct WetRoot {
+    /// ω, rad/s.
+    pub omega: f64,
+    /// The eigenvector there (modal coordinates, unnormalised).
+    pub coordinates: Vec<f64>,
+    /// Share of dry mode r in the wet mode's generalized mass.
+    pub dry_share: f64,
+    /// Secant iterations.
+    pub iterations: usize,
+    /// |h| within 1e-10 ω².
+    pub converged: bool,
+}
+
+/// The wet root continuing dry mode `r` from `start` (rad/s) for the
+/// structure `structure`, added mass `added_mass(ω)` and restoring.
+pub(crate) fn wet_root(
+    structure: &ModalStructure,
+    added_mass: &dyn Fn(f64) -> DMatrix<f64>,
+    restoring: &DMatrix<f64>,
+    r: usize,
+    start: f64,
+) -> Option<WetRoot> {
+    let h = |w: f64| dominant(structure, added_mass, restoring, r, w).map(|(l, _, _)| l - w * w);
+    let (mut w0, mut w1) = (start, start * 0.98);
+    let (Some(mut h0), Some(mut h1)) = (h(w0), h(w1)) else {
+        return None;
+    };
+    let mut iterations = 0;
+    let mut converged = false;
+    while iterations < 60 {
+        iterations += 1;
+        if h1.abs() <= 1e-10 * w1 * w1 {
+            converged = true;
+            break;
+        }
+        let slope = (h1 - h0) / (w1 - w0);
+        let mut next = if slope.is_finite() && slope != 0.0 {
+            w1 - h1 / slope
+        } else {
+            (w1 * w1 + h1).max(0.0).sqrt()
+        };
+        if !(next.is_finite() && next > 0.0) {
+            next = (w1 * w1 + h1).max(1e-12).sqrt();
+        }
+        let Some(hn) = h(next) else { break };
+        (w0, h0, w1, h1) = (w1, h1, next, hn);
+    }
+    let (_, coordinates, dry_share) = dominant(structure, added_mass, restoring, r, w1)?;
+    Some(WetRoot {
+        omega: w1,
+        coordinates,
+        dry_share,
+        iterations,
+        converged,
+    })
+}
+
 /// Wet modes continuing the dry modes `indices` (e.g. 2.. for the flexible
 /// ones), at zero speed.
 pub fn wet_modes(
@@ -110,32 +170,15 @@ pub fn wet_modes(
         } else {
             modes.modes[r].omega
         };
-        let h = |w: f64| dominant(structure, model, restoring, r, w).map(|(l, _, _)| l - w * w);
-        let (mut w0, mut w1) = (start, start * 0.98);
-        let (Some(mut h0), Some(mut h1)) = (h(w0), h(w1)) else {
-            continue;
-        };
-        let mut iterations = 0;
-        let mut converged = false;
-        while iterations < 60 {
-            iterations += 1;
-            if h1.abs() <= 1e-10 * w1 * w1 {
-                converged = true;
-                break;
-            }
-            let slope = (h1 - h0) / (w1 - w0);
-            let mut next = if slope.is_finite() && slope != 0.0 {
-                w1 - h1 / slope
-            } else {
-                (w1 * w1 + h1).max(0.0).sqrt()
-            };
-            if !(next.is_finite() && next > 0.0) {
-                next = (w1 * w1 + h1).max(1e-12).sqrt();
-            }
-            let Some(hn) = h(next) else { break };
-            (w0, h0, w1, h1) = (w1, h1, next, hn);
-        }
-        let Some((_, v, share)) = dominant(structure, model, restoring, r, w1) else {
+        let added_mass = |w: f64| model.radiation(w, 0.0).added_mass;
+        let Some(WetRoot {
+            omega: w1,
+            coordinates: v,
+            dry_share: share,
+            iterations,
+            converged,
+        }) = wet_root(structure, &added_mass, restoring, r, start)
+        else {
             continue;
         };
         let nodes = modes.x().len();

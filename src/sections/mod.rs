@@ -60,6 +60,7 @@ pub(crate) mod panel;
 pub mod radiation;
 pub mod solver;
 pub(crate) mod spacing;
+pub mod sway_roll_hull;
 pub(crate) mod wave_terms;
 
 pub use panel::Panel;

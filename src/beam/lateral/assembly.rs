@@ -90,6 +90,7 @@ impl LateralBeam {
                 })
                 .collect(),
             damping: ModalDamping::Uniform(0.0),
+            horizontal: None,
         };
         let mesh = Mesh::new(&outline, elements.max(1));
         let ne = mesh.element_count();
