@@ -522,10 +522,15 @@ fn modes(args: ModesArgs) -> Result<String, springing::Error> {
     let mut ship = Ship::from_file(&file)?;
     ship.override_analysis(elements, modes).map_err(usage)?;
     let dry = DryModes::new(&ship.structure, &ship.analysis)?;
+    let lateral = springing::assessment::lateral::lateral_modes(&ship)?;
     Ok(if json {
-        format!("{:#}\n", report::modes::json(&ship, &dry))
+        format!("{:#}\n", report::modes::json(&ship, &dry, lateral.as_ref()))
     } else {
-        report::modes::table(&ship, &dry)
+        let mut table = report::modes::table(&ship, &dry);
+        if let Some(l) = &lateral {
+            table.push_str(&report::modes::lateral_table(l));
+        }
+        table
     })
 }
 

@@ -86,6 +86,14 @@ pub fn summary(ship: &Ship) -> String {
             crate::ship::STEEL_YOUNGS_MODULUS
         );
     }
+    if let Some((gm, km, kg)) = ship.metacentric_height() {
+        let _ = writeln!(
+            out,
+            "horizontal plane     GM = {gm:.3} m (KM {km:.3} m, KG {kg:.3} m above the baseline); {} flexible horizontal/torsional modes; viscous roll damping {:.1} % of critical (docs/theory.md §11)",
+            ship.analysis.horizontal_modes,
+            100.0 * ship.analysis.roll_damping_ratio
+        );
+    }
     let depth = |d: Option<f64>| match d {
         Some(h) => format!(", water depth {h} m"),
         None => String::new(),

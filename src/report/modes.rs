@@ -1,6 +1,7 @@
 //! `springing modes`: dry modes as a table or as JSON.
 
 use super::Provenance;
+use crate::beam::lateral::LateralModes;
 use crate::beam::DryModes;
 use crate::ship::Ship;
 use serde_json::{json, Value};
@@ -11,9 +12,13 @@ pub fn mode_name(modes: &DryModes, r: usize) -> String {
     modes.modes[r].name()
 }
 
-/// The JSON document of `springing modes --json`.
-pub fn json(ship: &Ship, modes: &DryModes) -> Value {
-    Provenance::document(
+/// The JSON document of `springing modes --json`; with `lateral` (the
+/// horizontal/torsional dry modes of `[structure.horizontal]`) also a
+/// `lateral_modes` list (kind "sway", "yaw", "roll", "horizontal" or
+/// "torsional", node counts, frequencies, generalized masses, and the
+/// shapes v, φ, θ at the beam nodes).
+pub fn json(ship: &Ship, modes: &DryModes, lateral: Option<&LateralModes>) -> Value {
+    let mut doc = Provenance::document(
         ship,
         json!({
             "units": {"x": "m from AP", "omega": "rad/s", "frequency_hz": "Hz",
@@ -33,7 +38,68 @@ pub fn json(ship: &Ship, modes: &DryModes) -> Value {
                 v
             }).collect::<Vec<_>>(),
         }),
-    )
+    );
+    if let (Some(lateral), Some(map)) = (lateral, doc.as_object_mut()) {
+        let x = lateral.beam().mesh.nodes().to_vec();
+        let shapes: Vec<Value> = super::lateral::dry_modes_json(lateral)
+            .into_iter()
+            .enumerate()
+            .map(|(r, mut v)| {
+                if let Value::Object(o) = &mut v {
+                    let at = |f: &dyn Fn(f64) -> f64| x.iter().map(|&x| f(x)).collect::<Vec<_>>();
+                    o.insert(
+                        "name".into(),
+                        json!(super::lateral::kind_name(lateral.modes()[r].kind)),
+                    );
+                    o.insert(
+                        "lateral_displacement".into(),
+                        json!(at(&|x| lateral.shear_centre_displacement_at(r, x))),
+                    );
+                    o.insert("twist".into(), json!(at(&|x| lateral.twist_at(r, x))));
+                    o.insert(
+                        "bending_rotation".into(),
+                        json!(at(&|x| lateral.bending_rotation_at(r, x))),
+                    );
+                }
+                v
+            })
+            .collect();
+        map.insert(
+            "lateral".into(),
+            json!({
+                "units": {"lateral_displacement": "m per unit modal coordinate (shear-centre axis, to port +)",
+                          "twist": "rad per unit modal coordinate (right-handed about +x)",
+                          "bending_rotation": "rad per unit modal coordinate (about +z)",
+                          "generalized_mass": "kg (kg m2 per rad2 for roll and torsional modes)"},
+                "x": x,
+                "x_g": lateral.x_g(),
+                "modes": shapes,
+            }),
+        );
+    }
+    doc
+}
+
+/// The readable table of the lateral dry modes (`springing modes`).
+pub fn lateral_table(modes: &LateralModes) -> String {
+    let mut out = String::from("\nhorizontal plane and torsion ([structure.horizontal]):\n");
+    let _ = writeln!(
+        out,
+        "{:>3}  {:<20} {:>12}  {:>10}  {:>14}",
+        "r", "mode", "omega rad/s", "f Hz", "a_rr"
+    );
+    for (r, m) in modes.modes().iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{:>3}  {:<20} {:>12.6}  {:>10.6}  {:>14.6e}",
+            r,
+            super::lateral::kind_name(m.kind),
+            m.natural_frequency,
+            m.natural_frequency / std::f64::consts::TAU,
+            m.generalized_mass
+        );
+    }
+    out
 }
 
 /// The readable table of `springing modes`.

@@ -1068,6 +1068,12 @@ fn rao_plots(s: &mut String, a: &Assessment) {
             "### Condition {i}: {}\n\n![RAOs, condition {i}](rao_{i}.svg)\n",
             condition_label(c)
         );
+        if super::lateral::transfer(a, i).is_some() {
+            let _ = writeln!(
+                s,
+                "![horizontal plane and torsion, condition {i}](lateral_{i}.svg)\n"
+            );
+        }
     }
 }
 

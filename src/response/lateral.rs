@@ -213,7 +213,7 @@ impl<'a> LateralResponseModel<'a> {
     pub fn frequency(&self, e: &Encounter) -> Option<LateralFrequencyResponse> {
         let w = e.omega_encounter;
         let cuts = self.cuts.len();
-        if e.heading.sin() == 0.0 {
+        if e.heading.sin().abs() < 1e-12 {
             // Head and following seas: the odd part of the wave, and so every
             // lateral force and response, vanishes (docs/theory.md §11.5).
             let zero = Complex64::new(0.0, 0.0);

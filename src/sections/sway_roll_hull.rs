@@ -5,7 +5,7 @@
 //! parallel (rayon; the results do not depend on the thread count), plus
 //! ω = ∞. The contour potentials are kept for the Haskind excitation.
 
-use super::antisymmetric::SwayRollSolution;
+use super::antisymmetric::{AntisymmetricRankineCache, SwayRollSolution};
 use super::antisymmetric_excitation::lateral_haskind_weights;
 use super::geometry::SectionMesh;
 use super::geometry::SectionShape;
@@ -13,6 +13,7 @@ use super::radiation::Frequency;
 use super::solver::{MeshKey, SectionSolver};
 use crate::error::SectionError;
 use crate::ship::Hull;
+use crate::simd::{exp4_modulus_parts, weighted_sum};
 use crate::water::Water;
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -71,6 +72,11 @@ impl SwayRollHull {
             )
             .collect();
         let nf = omega.len() + 1;
+        // One cache of logarithmic influences per distinct shape.
+        let caches: Vec<AntisymmetricRankineCache> = unique
+            .iter()
+            .map(|_| AntisymmetricRankineCache::default())
+            .collect();
         let results: Vec<Result<Option<SwayRollSolution>, SectionError>> = (0..unique.len() * nf)
             .into_par_iter()
             .map(|pair| {
@@ -85,7 +91,7 @@ impl SwayRollHull {
                     Frequency::Infinite
                 };
                 solver
-                    .sway_roll_solutions(&shape, frequency, water)
+                    .sway_roll_solutions_cached(&shape, frequency, water, Some(&caches[s]))
                     .map(Some)
             })
             .collect();
@@ -156,36 +162,40 @@ impl SwayRollHull {
         sin_beta: f64,
     ) -> Vec<[Complex64; 2]> {
         let row = &self.solutions[self.shape_of[station]];
-        let mut weights: Vec<(MeshKey, Vec<f64>)> = Vec::new();
-        let weights_of =
-            |weights: &mut Vec<(MeshKey, Vec<f64>)>, key: MeshKey, mesh: &SectionMesh| -> usize {
-                match weights.iter().position(|(m, _)| *m == key) {
-                    Some(i) => i,
-                    None => {
-                        weights.push((key, lateral_haskind_weights(mesh, k, sin_beta)));
-                        weights.len() - 1
-                    }
-                }
-            };
+        // Weights per distinct mesh, both meshes of a Richardson pair at
+        // once (two exponentials per coarse panel instead of three).
+        let mut keys: Vec<MeshKey> = Vec::new();
+        let mut weights: Vec<Vec<f64>> = Vec::new();
         let integral = |w: &[f64], potential: &[Complex64]| -> Complex64 {
-            let sum: Complex64 = w.iter().zip(potential).map(|(w, p)| p * w).sum();
-            Complex64::new(0.0, -1.0) * sum
+            Complex64::new(0.0, -1.0) * weighted_sum(w, potential)
         };
         frequencies
             .map(|f| {
                 let Some(s) = &row[f] else {
                     return [Complex64::new(0.0, 0.0); 2];
                 };
-                let fine = weights_of(&mut weights, MeshKey::fine(s.request), &s.fine.1);
-                let coarse = s
-                    .coarse
-                    .as_ref()
-                    .map(|(_, mesh)| weights_of(&mut weights, MeshKey::coarse(s.request), mesh));
+                let fine_key = MeshKey::fine(s.request);
+                if !keys.contains(&fine_key) {
+                    match &s.coarse {
+                        Some((_, coarse)) => {
+                            let (mut c, mut fi) = (Vec::new(), Vec::new());
+                            lateral_weights_nested(coarse, k, sin_beta, &mut c, &mut fi);
+                            keys.extend([fine_key, MeshKey::coarse(s.request)]);
+                            weights.extend([fi, c]);
+                        }
+                        None => {
+                            keys.push(fine_key);
+                            weights.push(lateral_haskind_weights(&s.fine.1, k, sin_beta));
+                        }
+                    }
+                }
+                let position = |key: MeshKey| keys.iter().position(|m| *m == key);
+                let fine = position(fine_key).unwrap_or(0);
                 [0, 1].map(|j| {
-                    let value = integral(&weights[fine].1, &s.fine.0.potential[j]);
-                    match (&s.coarse, coarse) {
+                    let value = integral(&weights[fine], &s.fine.0.potential[j]);
+                    match (&s.coarse, position(MeshKey::coarse(s.request))) {
                         (Some((r, _)), Some(c)) => {
-                            2.0 * value - integral(&weights[c].1, &r.potential[j])
+                            2.0 * value - integral(&weights[c], &r.potential[j])
                         }
                         _ => value,
                     }
@@ -198,5 +208,74 @@ impl SwayRollHull {
     /// share their solutions).
     pub fn shape_of(&self, station: usize) -> usize {
         self.shape_of[station]
+    }
+}
+
+/// [`lateral_haskind_weights`] of a coarse mesh (into `coarse_out`) and of
+/// its refinement (every panel halved, into `fine_out`) together, deep
+/// water: w = 2k (sin β Re e Δz − Im e Δy) with e = e^{kz + iky sin β} at
+/// the midpoints (L n = (Δz, −Δy)); along a coarse panel the two fine
+/// midpoints and the coarse one are a quarter panel apart, so e follows
+/// from e at the first and the step (as the heave weights,
+/// [`super::diffraction::haskind_weights_nested`]).
+fn lateral_weights_nested(
+    coarse: &SectionMesh,
+    k: f64,
+    sin_beta: f64,
+    coarse_out: &mut Vec<f64>,
+    fine_out: &mut Vec<f64>,
+) {
+    let b = k * sin_beta;
+    let weight = |e: Complex64, dy: f64, dz: f64| 2.0 * k * (sin_beta * e.re * dz - e.im * dy);
+    for chunk in coarse.body.chunks(4) {
+        let (mut first, mut first_i) = ([0.0; 4], [0.0; 4]);
+        let (mut step, mut step_i) = ([0.0; 4], [0.0; 4]);
+        for (l, p) in chunk.iter().enumerate() {
+            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
+            first[l] = k * (p.a[1] + 0.25 * dz);
+            first_i[l] = b * (p.a[0] + 0.25 * dy);
+            step[l] = k * 0.25 * dz;
+            step_i[l] = b * 0.25 * dy;
+        }
+        let (_, e_re, e_im) = exp4_modulus_parts(first, first_i);
+        let (_, x_re, x_im) = exp4_modulus_parts(step, step_i);
+        for (l, p) in chunk.iter().enumerate() {
+            let (dy, dz) = (p.b[0] - p.a[0], p.b[1] - p.a[1]);
+            let x = Complex64::new(x_re[l], x_im[l]);
+            let e1 = Complex64::new(e_re[l], e_im[l]);
+            let middle = e1 * x;
+            coarse_out.push(weight(middle, dy, dz));
+            fine_out.push(weight(e1, 0.5 * dy, 0.5 * dz));
+            fine_out.push(weight(middle * x, 0.5 * dy, 0.5 * dz));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sections::lewis::LewisForm;
+
+    /// The nested weights equal the direct ones on both meshes (1e-12 of
+    /// the largest: the step products round differently).
+    #[test]
+    fn nested_weights_equal_the_direct_ones() {
+        let f = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
+        let coarse = SectionShape::new(f.contour(64)).mesh(21, 8);
+        let fine = coarse.refined();
+        for (k, sin_beta) in [(0.3, 0.5), (2.0, -0.9), (5.0, 1.0)] {
+            let (mut c, mut fi) = (Vec::new(), Vec::new());
+            lateral_weights_nested(&coarse, k, sin_beta, &mut c, &mut fi);
+            for (nested, direct) in [
+                (c, lateral_haskind_weights(&coarse, k, sin_beta)),
+                (fi, lateral_haskind_weights(&fine, k, sin_beta)),
+            ] {
+                let scale = direct.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+                assert_eq!(nested.len(), direct.len());
+                for (a, b) in nested.iter().zip(&direct) {
+                    assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+                }
+            }
+        }
     }
 }

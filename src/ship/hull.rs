@@ -49,9 +49,43 @@ impl Station {
             .sum::<f64>()
             .abs()
     }
+
+    /// First moment of the immersed area about the waterline, ∫∫ z dA =
+    /// A z_B (both sides; z from the waterline, so negative), m³: the
+    /// polygon formula on the half contour, whose closing edges along
+    /// z = 0 and y = 0 contribute nothing.
+    pub fn area_moment(&self) -> f64 {
+        let (mut twice, mut sixfold) = (0.0, 0.0);
+        for w in self.contour.windows(2) {
+            let cross = w[0][0] * w[1][1] - w[1][0] * w[0][1];
+            twice += cross;
+            sixfold += cross * (w[0][1] + w[1][1]);
+        }
+        // Half section: ∫∫ z dA = sign · sixfold / 6; both sides × 2.
+        twice.signum() * sixfold / 3.0
+    }
+
+    /// Roll restoring of the immersed slice about its waterline centre per
+    /// unit ρ g: B³/12 + A z_B, m³ (docs/theory.md §11.4).
+    pub fn roll_restoring_volume(&self) -> f64 {
+        self.beam().powi(3) / 12.0 + self.area_moment()
+    }
 }
 
 impl Hull {
+    /// ∫ (B³/12 + A z_B) dx (trapezoidal), m⁴: ρ g times it is the
+    /// hydrostatic roll restoring about the waterline, and over the
+    /// displaced volume it is the metacentre's height above the waterline.
+    pub fn roll_restoring_moment(&self) -> f64 {
+        self.stations
+            .windows(2)
+            .map(|w| {
+                0.5 * (w[0].roll_restoring_volume() + w[1].roll_restoring_volume())
+                    * (w[1].x - w[0].x)
+            })
+            .sum()
+    }
+
     /// Displaced volume ∫ A dx (trapezoidal between stations), m³.
     pub fn displacement_volume(&self) -> f64 {
         self.stations

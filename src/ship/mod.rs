@@ -276,6 +276,41 @@ impl Ship {
         })
     }
 
+    /// The metacentric height GM of the rigid ship, m (docs/theory.md
+    /// §11.4): KM − KG with the metacentre ∫ (B³/12 + A z_B) dx / ∇ above
+    /// the waterline (trapezoidal over the hull stations) and the centre of
+    /// mass of `[structure.horizontal]`'s heights (exact for the linear
+    /// pieces) and the point masses; None without a hull or without
+    /// `[structure.horizontal]`. Also (KM, KG) above the baseline.
+    pub fn metacentric_height(&self) -> Option<(f64, f64, f64)> {
+        let hull = self.hull.as_ref()?;
+        let h = self.structure.horizontal.as_ref()?;
+        let volume = hull.displacement_volume();
+        if volume <= 0.0 {
+            return None;
+        }
+        let km = hull.draft + hull.roll_restoring_moment() / volume;
+        let moment: f64 = self
+            .structure
+            .mass_per_length
+            .pieces()
+            .zip(h.centre_of_mass_height.pieces())
+            .map(|(m, z)| {
+                let mid = 0.5 * (m.x0 + m.x1);
+                (m.x1 - m.x0) / 6.0 * (m.v0 * z.v0 + 4.0 * m.at(mid) * z.at(mid) + m.v1 * z.v1)
+            })
+            .sum::<f64>()
+            + self
+                .structure
+                .point_masses
+                .iter()
+                .zip(&h.point_masses)
+                .map(|(p, q)| p.mass * q.height)
+                .sum::<f64>();
+        let kg = moment / self.structure.total_mass();
+        Some((km - kg, km, kg))
+    }
+
     /// The hull, or the error naming the missing `[hull]` table (every
     /// stage from the sections on needs it).
     pub fn hull_or_error(&self) -> Result<&Hull, InputError> {

@@ -2,6 +2,7 @@
 
 mod convergence;
 mod edge;
+mod lateral;
 mod limits;
 mod loads;
 mod refinement;

@@ -17,3 +17,4 @@ mod multipole_sway;
 mod radiation;
 mod rectangle;
 mod sway_roll;
+mod sway_roll_crosscheck;

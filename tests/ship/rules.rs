@@ -32,15 +32,30 @@ shear_stiffness = [5.0e10, 5.0e10]
 x = 50.0
 mass = 0.0
 rotary_inertia = 0.0
+height = 2.5
+roll_inertia = 0.0
+yaw_inertia = 0.0
 
 [structure.damping]
 modal_damping_ratio = [0.01, 0.02]
+
+[structure.horizontal]
+bending_stiffness = [6.0e11, 6.0e11]
+shear_stiffness = [5.0e10, 5.0e10]
+torsional_stiffness = [3.0e11, 3.0e11]
+warping_stiffness = [0.0, 0.0]
+roll_inertia_per_length = [306250.0, 306250.0]
+rotary_inertia_per_length = [56250.0, 56250.0]
+centre_of_mass_height = 2.5
+shear_centre_height = [2.5, 2.5]
 
 [analysis]
 elements = 40
 flexible_modes = 2
 equilibrium_tolerance = 0.01
 section_frequencies = 16
+horizontal_modes = 2
+roll_damping_ratio = 0.05
 
 [analysis.frequencies]
 min = 0.3
@@ -80,6 +95,10 @@ m_after_knee = 5.0
 name = "quarter"
 x = 25.0
 section_modulus = 2.0
+y = 5.0
+horizontal_section_modulus = 4.0
+sectorial_coordinate = 1.0
+warping_constant = 10.0
 "#;
 
 /// The same ship with an offsets hull (a 10 m × 2.5 m box at three
@@ -191,6 +210,30 @@ const CASES: &[Case] = &[
     // Mass balance: the structure must float at the hull's draft.
     case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [30000.0, 30000.0]", "structure.mass_per_length", "total mass"),
     case(B, "mass_per_length = [25000.0, 25000.0]", "mass_per_length = [35000.0, 15000.0]", "structure.mass_per_length", "x_G ="),
+    // [structure.horizontal]
+    case(B, "bending_stiffness = [6.0e11, 6.0e11]", "bending_stiffness = [6.0e11]", "structure.horizontal.bending_stiffness", "as many values as structure.x"),
+    case(B, "bending_stiffness = [6.0e11, 6.0e11]", "bending_stiffness = [6.0e11, 0.0]", "structure.horizontal.bending_stiffness[1]", "a horizontal bending stiffness EI_z > 0 in N m2"),
+    case(B, "shear_stiffness = [5.0e10, 5.0e10]\ntorsional", "shear_stiffness = [5.0e10, -1.0]\ntorsional", "structure.horizontal.shear_stiffness[1]", "a horizontal shear stiffness kGA_y > 0 in N"),
+    case(B, "torsional_stiffness = [3.0e11, 3.0e11]", "torsional_stiffness = [0.0, 3.0e11]", "structure.horizontal.torsional_stiffness[0]", "a St Venant torsional stiffness GJ > 0 in N m2"),
+    case(B, "warping_stiffness = [0.0, 0.0]", "warping_stiffness = [0.0, -1.0]", "structure.horizontal.warping_stiffness[1]", "a warping stiffness EI_w >= 0 in N m4"),
+    case(B, "roll_inertia_per_length = [306250.0, 306250.0]", "roll_inertia_per_length = [-1.0, 306250.0]", "structure.horizontal.roll_inertia_per_length[0]", "a roll inertia per length >= 0 in kg m (about the slice's centre of mass)"),
+    case(B, "rotary_inertia_per_length = [56250.0, 56250.0]\ncentre", "rotary_inertia_per_length = [56250.0, -2.0]\ncentre", "structure.horizontal.rotary_inertia_per_length[1]", "a rotary inertia per length >= 0 in kg m"),
+    case(B, "centre_of_mass_height = 2.5", "centre_of_mass_height = 250.0", "structure.horizontal.centre_of_mass_height[0]", "a height above the baseline in m, within +-100 m"),
+    case(B, "shear_centre_height = [2.5, 2.5]", "shear_centre_height = [2.5]", "structure.horizontal.shear_centre_height", "as many values as structure.x"),
+    case(B, "height = 2.5", "height = -300.0", "structure.point_mass[0].height", "a height above the baseline in m"),
+    case(B, "roll_inertia = 0.0\nyaw", "roll_inertia = -1.0\nyaw", "structure.point_mass[0].roll_inertia", "a roll inertia >= 0 in kg m2"),
+    case(B, "yaw_inertia = 0.0", "yaw_inertia = -1.0", "structure.point_mass[0].yaw_inertia", "a rotary inertia about the vertical >= 0 in kg m2"),
+    case(B, "centre_of_mass_height = 2.5", "centre_of_mass_height = 9.0", "structure.horizontal.centre_of_mass_height", "a centre of mass below the metacentre (GM > 0)"),
+    case(B, "horizontal_modes = 2", "horizontal_modes = 0", "analysis.horizontal_modes", "a number of flexible modes from 1 to"),
+    case(B, "roll_damping_ratio = 0.05", "roll_damping_ratio = 5.0", "analysis.roll_damping_ratio", "a fraction of critical roll damping from 0 to 0.5"),
+    // [[fatigue.location]] in the section
+    case(B, "y = 5.0", "y = 500.0", "fatigue.location[0].y", "a transverse position in m from the centreplane (to port +), |y| <= 200"),
+    case(B, "horizontal_section_modulus = 4.0", "horizontal_section_modulus = -4.0", "fatigue.location[0].horizontal_section_modulus", "a horizontal section modulus I_z/|y| in m3, 0 < Z_h <= 1e4"),
+    case(B, "horizontal_section_modulus = 4.0\n", "", "fatigue.location[0].horizontal_section_modulus", "the horizontal section modulus I_z/|y| of a point off the centreplane"),
+    case(B, "sectorial_coordinate = 1.0", "sectorial_coordinate = 1.0e6", "fatigue.location[0].sectorial_coordinate", "a sectorial coordinate in m2, |omega| <= 1e4"),
+    case(B, "warping_constant = 10.0", "warping_constant = 0.0", "fatigue.location[0].warping_constant", "a warping constant I_w > 0 in m6"),
+    case(B, "warping_constant = 10.0\n", "", "fatigue.location[0].warping_constant", "the section's warping constant I_w (m6) with sectorial_coordinate"),
+    case(B, "sectorial_coordinate = 1.0\n", "", "fatigue.location[0].sectorial_coordinate", "the point's sectorial coordinate (m2) with warping_constant"),
     // [analysis]
     case(B, "elements = 40", "elements = 0", "analysis.elements", "a number of elements from 1 to"),
     case(B, "flexible_modes = 2", "flexible_modes = 0", "analysis.flexible_modes", "a number of flexible modes from 1 to"),
@@ -287,7 +330,7 @@ const CASES: &[Case] = &[
     case(R, "time_at_sea_fraction = 0.5", "time_at_sea_fraction = 1.5", "fatigue.time_at_sea_fraction", "the fraction of the calendar year at sea"),
     case(R, "design_life_years = 20.0", "design_life_years = 500.0", "fatigue.design_life_years", "a design life in years, 0 < L <= 200"),
     case(R, "section_frequencies = 16", "section_frequencies = 16\nlong_term_probability = 0.5", "analysis.long_term_probability", "a probability per cycle, 0 < q < 0.1"),
-    case(R, "[fatigue]\nsection_modulus = 2.0\nstress_concentration = 1.0\ndesign_life_years = 20.0\ntime_at_sea_fraction = 0.5\n\n[fatigue.sn_curve]\nm = 3.0\nlog_a = 12.164\nknee_cycles = 1.0e7\nm_after_knee = 5.0\n\n[[fatigue.location]]\nname = \"quarter\"\nx = 25.0\nsection_modulus = 2.0\n", "", "fatigue", "a [fatigue] table with design_life_years and time_at_sea_fraction"),
+    case(R, "[fatigue]\nsection_modulus = 2.0\nstress_concentration = 1.0\ndesign_life_years = 20.0\ntime_at_sea_fraction = 0.5\n\n[fatigue.sn_curve]\nm = 3.0\nlog_a = 12.164\nknee_cycles = 1.0e7\nm_after_knee = 5.0\n\n[[fatigue.location]]\nname = \"quarter\"\nx = 25.0\nsection_modulus = 2.0\ny = 5.0\nhorizontal_section_modulus = 4.0\nsectorial_coordinate = 1.0\nwarping_constant = 10.0\n", "", "fatigue", "a [fatigue] table with design_life_years and time_at_sea_fraction"),
 ];
 
 /// Tables that need the hull, in a file without one.
@@ -361,6 +404,7 @@ fn every_expectation_in_the_validator_has_a_case() {
         include_str!("../../src/ship/validate/mod.rs"),
         include_str!("../../src/ship/validate/structure.rs"),
         include_str!("../../src/ship/validate/analysis.rs"),
+        include_str!("../../src/ship/validate/horizontal.rs"),
         include_str!("../../src/ship/hull.rs"),
         include_str!("../../src/ship/seas.rs"),
         include_str!("../../src/ship/frequencies.rs"),

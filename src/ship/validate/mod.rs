@@ -220,6 +220,7 @@ pub(super) fn validate(raw: ShipFile, file: &Path) -> Result<Ship, InputError> {
         });
     }
     check_equilibrium(&ship)?;
+    check_metacentric_height(&ship)?;
     Ok(Ship { warnings, ..ship })
 }
 
@@ -313,4 +314,24 @@ fn check_equilibrium(ship: &Ship) -> Result<(), InputError> {
             errors,
         })
     }
+}
+
+/// docs/theory.md §11.4: with `[structure.horizontal]` the rigid ship must
+/// be stable in roll, GM > 0 (a linear roll response of a ship with
+/// GM <= 0 has no meaning: it lolls or capsizes).
+fn check_metacentric_height(ship: &Ship) -> Result<(), InputError> {
+    let Some((gm, km, kg)) = ship.metacentric_height() else {
+        return Ok(());
+    };
+    if gm > 0.0 {
+        return Ok(());
+    }
+    Err(InputError::Invalid {
+        file: ship.file.clone(),
+        errors: vec![FieldError::new(
+            "structure.horizontal.centre_of_mass_height",
+            format!("KG = {kg:.3} m against KM = {km:.3} m (GM = {gm:.3} m)"),
+            "a centre of mass below the metacentre (GM > 0) for the roll restoring; heights are above the baseline, in m",
+        )],
+    })
 }

@@ -90,11 +90,7 @@ impl<'a> LateralStripModel<'a> {
         let (hydrostatic, cubes): (Vec<f64>, Vec<f64>) = hull
             .stations
             .iter()
-            .map(|s| {
-                let b = s.beam();
-                let (_, moment) = area_and_moment(&s.contour);
-                (rho_g * (b.powi(3) / 12.0 + moment), b.powi(3))
-            })
+            .map(|s| (rho_g * s.roll_restoring_volume(), s.beam().powi(3)))
             .unzip();
         let c44 = sampler.sample(&hydrostatic);
         let cubes = sampler.sample(&cubes);
@@ -163,12 +159,6 @@ impl<'a> LateralStripModel<'a> {
     /// phase at the quadrature points.
     pub fn excitation(&self, e: &Encounter) -> (Vec<Complex64>, Vec<Complex64>) {
         let sin_beta = e.heading.sin();
-        let n = self.quadrature.modes();
-        let zero = vec![Complex64::new(0.0, 0.0); n];
-        if sin_beta.abs() < 1e-12 {
-            // Head and following seas: the odd part of the wave vanishes.
-            return (zero.clone(), zero);
-        }
         let k = e.wavenumber;
         let phase = e.phase(&self.quadrature.x);
         let rho_g = self.water.density * self.water.gravity;
@@ -259,27 +249,4 @@ impl<'a> LateralStripModel<'a> {
             .radiation([data(0), data(1), data(2)], [none, none, none], 1.0, 0.0)
             .added_mass
     }
-}
-
-/// Immersed area A and its first moment A z_B of a half contour (y ≥ 0,
-/// keel on y = 0 to the waterline point on z = 0, z from the waterline),
-/// both sides: the polygon closed along z = 0 and y = 0.
-pub fn area_and_moment(contour: &[[f64; 2]]) -> (f64, f64) {
-    if contour.len() < 2 {
-        return (0.0, 0.0);
-    }
-    let mut closed = contour.to_vec();
-    closed.push([0.0, 0.0]);
-    let (mut twice, mut moment6) = (0.0, 0.0);
-    for w in closed
-        .windows(2)
-        .chain(std::iter::once(&[closed[closed.len() - 1], closed[0]][..]))
-    {
-        let cross = w[0][0] * w[1][1] - w[1][0] * w[0][1];
-        twice += cross;
-        moment6 += cross * (w[0][1] + w[1][1]);
-    }
-    let sign = if twice < 0.0 { -1.0 } else { 1.0 };
-    // Half section: A/2 = |twice|/2, ∫∫ z dA = sign · moment6/6; both sides ×2.
-    (twice.abs(), sign * moment6 / 3.0)
 }
