@@ -397,12 +397,7 @@ impl Assessment {
         let modes = dry_modes(ship)?;
         let lateral_modes = lateral::lateral_modes(ship)?;
         timings.dry_modes = t.elapsed().as_secs_f64();
-        let mut lateral_own: Option<(
-            Vec<crate::response::lateral::LateralWetMode>,
-            Option<crate::response::lateral::RollDamping>,
-            Vec<f64>,
-            usize,
-        )> = None;
+        let mut lateral_own: Option<LateralSolved> = None;
 
         let draft = ship.hull_or_error()?.draft;
         let mut own = None;
@@ -512,12 +507,12 @@ impl Assessment {
                                     .unwrap_or_default();
                                 if g == 0 {
                                     let midship = lateral_model.cut_near(0.5 * ship.length_pp);
-                                    lateral_own = Some((
-                                        lateral_model.wet.clone(),
-                                        Some(lateral_model.roll),
-                                        cuts.clone(),
-                                        midship,
-                                    ));
+                                    lateral_own = Some(LateralSolved {
+                                        wet: lateral_model.wet.clone(),
+                                        roll: lateral_model.roll,
+                                        cuts: cuts.clone(),
+                                        midship_cut: midship,
+                                    });
                                 }
                             }
                             None => push_once(
@@ -599,16 +594,21 @@ impl Assessment {
         timings.statistics += t.elapsed().as_secs_f64();
 
         let own = own.expect("the run's own depth is group 0");
-        let lateral = lateral_modes.map(|modes| {
-            let (wet, roll, cuts, midship_cut) =
-                lateral_own.unwrap_or((Vec::new(), None, Vec::new(), 0));
-            LateralSummary {
+        let lateral = lateral_modes.map(|modes| match lateral_own {
+            Some(s) => LateralSummary {
                 modes,
-                wet,
-                roll,
-                cuts,
-                midship_cut,
-            }
+                wet: s.wet,
+                roll: Some(s.roll),
+                cuts: s.cuts,
+                midship_cut: s.midship_cut,
+            },
+            None => LateralSummary {
+                modes,
+                wet: Vec::new(),
+                roll: None,
+                cuts: Vec::new(),
+                midship_cut: 0,
+            },
         });
         Ok(Assessment {
             ship: ship.clone(),
@@ -641,6 +641,14 @@ fn lateral_cut_positions(ship: &Ship, model: &ResponseModel) -> Vec<f64> {
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     cuts
+}
+
+/// What the run's own depth leaves of the lateral problem.
+struct LateralSolved {
+    wet: Vec<crate::response::lateral::LateralWetMode>,
+    roll: crate::response::lateral::RollDamping,
+    cuts: Vec<f64>,
+    midship_cut: usize,
 }
 
 /// What one depth group leaves for the assessment.

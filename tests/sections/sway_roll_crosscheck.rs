@@ -63,29 +63,18 @@ fn rectangles_and_a_laker_section_against_multipoles() {
     let rectangle = |b: f64, t: f64| {
         ConformalMap::fit(&[[0.0, -t], [b / 2.0, -t], [b / 2.0, 0.0]], 10).expect("map")
     };
-    let sections: Vec<(&str, Box<dyn Fn() -> ConformalMap>, f64)> = vec![
-        (
-            "rectangle B/T 2",
-            Box::new(move || rectangle(2.0, 1.0)),
-            2.0,
-        ),
-        (
-            "rectangle B/T 4",
-            Box::new(move || rectangle(4.0, 1.0)),
-            4.0,
-        ),
+    let sections: Vec<(&str, ConformalMap, f64)> = vec![
+        ("rectangle B/T 2", rectangle(2.0, 1.0), 2.0),
+        ("rectangle B/T 4", rectangle(4.0, 1.0), 4.0),
         (
             "Lewis B/T 3.5 sigma 0.97",
-            Box::new(|| {
-                LewisForm::fit(3.5, 1.0, 0.97)
-                    .expect("Lewis form")
-                    .conformal_map()
-            }),
+            LewisForm::fit(3.5, 1.0, 0.97)
+                .expect("Lewis form")
+                .conformal_map(),
             3.5,
         ),
     ];
     for (name, map, beam) in sections {
-        let map = map();
         let shape = section_polygon(&map, 256);
         let rows: Vec<_> = [0.1, 0.5, 1.0, 2.0, 3.0]
             .iter()
