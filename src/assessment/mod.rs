@@ -483,17 +483,22 @@ impl Assessment {
                         )?;
                         timings.sections += t.elapsed().as_secs_f64();
                         let t = Instant::now();
-                        let cuts = lateral_cut_positions(ship, &model);
+                        let cuts = lateral_cut_positions(&model);
                         let lateral_model = lateral::lateral_model(at, lm, &sway_roll, &cuts)?;
                         timings.strip_and_wet_modes += t.elapsed().as_secs_f64();
                         match lateral_model {
                             Some(lateral_model) => {
                                 let t = Instant::now();
-                                lateral_responses = Some(lateral::lateral_responses(
-                                    &lateral_model,
-                                    &model,
-                                    &responses,
-                                ));
+                                let solved =
+                                    lateral::lateral_responses(&lateral_model, &model, &responses);
+                                let singular = solved.iter().flatten().filter(|f| f.is_none()).count();
+                                if singular > 0 {
+                                    push_once(&mut warnings, format!(
+                                        "the lateral system was singular at {singular} wave frequencies{}: the stresses there are vertical only",
+                                        depths::at_depth_words(&groups, g)
+                                    ));
+                                }
+                                lateral_responses = Some(solved);
                                 timings.responses += t.elapsed().as_secs_f64();
                                 lateral_cuts = ship
                                     .fatigue
@@ -631,16 +636,12 @@ impl Assessment {
     }
 }
 
-/// Where the lateral loads are evaluated: the vertical model's cuts (every
-/// hull station, midship, the fatigue locations' nearest) on the beam.
-fn lateral_cut_positions(ship: &Ship, model: &ResponseModel) -> Vec<f64> {
-    let mut cuts = model.summation.cuts.clone();
-    if let Some(f) = &ship.fatigue {
-        cuts.extend(f.locations.iter().map(|l| l.x));
-    }
-    cuts.sort_by(f64::total_cmp);
-    cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    cuts
+/// Where the lateral loads are evaluated: the vertical model's own cuts
+/// (every hull station, midship and the beam ends), so that a fatigue
+/// location combines the vertical and lateral moments of the same section
+/// (the nearest cut, as the vertical statistics take it).
+fn lateral_cut_positions(model: &ResponseModel) -> Vec<f64> {
+    model.summation.cuts.clone()
 }
 
 /// What the run's own depth leaves of the lateral problem.

@@ -132,9 +132,16 @@ impl Transfer {
                     match (loc.lateral, lateral) {
                         (Some(point), Some((responses, lateral_cuts))) => {
                             let c = lateral_cuts[i];
+                            // A point on the centreplane (y = 0) has no
+                            // horizontal bending stress.
+                            let side = if point.y == 0.0 {
+                                0.0
+                            } else {
+                                point.y.signum()
+                            };
                             let horizontal = point
                                 .horizontal_section_modulus
-                                .map_or(0.0, |z_h| point.y.signum() * loc.section_modulus / z_h);
+                                .map_or(0.0, |z_h| side * loc.section_modulus / z_h);
                             let warping = loc.section_modulus * point.warping_factor;
                             vertical
                                 .iter()

@@ -145,7 +145,7 @@ pub fn summary(s: &mut String, a: &Assessment) {
 fn modes_table(s: &mut String, lat: &LateralSummary) {
     let _ = writeln!(
         s,
-        "| mode | dry (Hz) | wet, zero speed (Hz) | generalized mass | dry share of wet mode |\n|---|---|---|---|---|"
+        "| mode | dry (Hz) | wet, zero speed (Hz) | generalized mass (kg; kg m² for roll and torsional modes) | dry share of wet mode |\n|---|---|---|---|---|"
     );
     for (r, m) in lat.modes.modes().iter().enumerate() {
         let wet = lat.wet.iter().find(|w| w.index == r);
@@ -191,6 +191,7 @@ pub fn results_json(a: &Assessment) -> Option<Value> {
                 "index": i,
                 "solved": true,
                 "omega_wave": t.omega_wave,
+                "omega_encounter": t.omega_encounter,
                 "sway_midship_waterline": complex(&t.sway),
                 "roll_midship": complex(&t.roll),
                 "yaw_midship": complex(&t.yaw),

@@ -70,20 +70,7 @@ impl HullSections {
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<HullSections, SectionError> {
         // Identical contours (e.g. a parallel middle body) are solved once.
-        let mut unique: Vec<&[[f64; 2]]> = Vec::new();
-        let shape_of: Vec<usize> = hull
-            .stations
-            .iter()
-            .map(
-                |st| match unique.iter().position(|u| *u == st.contour.as_slice()) {
-                    Some(i) => i,
-                    None => {
-                        unique.push(&st.contour);
-                        unique.len() - 1
-                    }
-                },
-            )
-            .collect();
+        let (unique, shape_of) = distinct_contours(hull);
         let nf = omega.len() + 1;
         let total = unique.len() * nf;
         // One cache of logarithmic influences per distinct shape.
@@ -275,4 +262,24 @@ impl HullSections {
     ) -> Complex64 {
         self.haskind_window(station, frequency_index..frequency_index + 1, k, sin_beta)[0]
     }
+}
+
+/// The distinct contours of `hull`'s stations (a parallel middle body
+/// shares one) and the index of each station's among them.
+pub fn distinct_contours(hull: &Hull) -> (Vec<&[[f64; 2]]>, Vec<usize>) {
+    let mut unique: Vec<&[[f64; 2]]> = Vec::new();
+    let shape_of = hull
+        .stations
+        .iter()
+        .map(
+            |st| match unique.iter().position(|u| *u == st.contour.as_slice()) {
+                Some(i) => i,
+                None => {
+                    unique.push(&st.contour);
+                    unique.len() - 1
+                }
+            },
+        )
+        .collect();
+    (unique, shape_of)
 }

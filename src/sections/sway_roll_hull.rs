@@ -9,6 +9,7 @@ use super::antisymmetric::{AntisymmetricRankineCache, SwayRollSolution};
 use super::antisymmetric_excitation::lateral_haskind_weights;
 use super::geometry::SectionMesh;
 use super::geometry::SectionShape;
+use super::hull::distinct_contours;
 use super::radiation::Frequency;
 use super::solver::{MeshKey, SectionSolver};
 use crate::error::SectionError;
@@ -57,20 +58,7 @@ impl SwayRollHull {
         water: &Water,
         solver: &SectionSolver,
     ) -> Result<SwayRollHull, SectionError> {
-        let mut unique: Vec<&[[f64; 2]]> = Vec::new();
-        let shape_of: Vec<usize> = hull
-            .stations
-            .iter()
-            .map(
-                |st| match unique.iter().position(|u| *u == st.contour.as_slice()) {
-                    Some(i) => i,
-                    None => {
-                        unique.push(&st.contour);
-                        unique.len() - 1
-                    }
-                },
-            )
-            .collect();
+        let (unique, shape_of) = distinct_contours(hull);
         let nf = omega.len() + 1;
         // One cache of logarithmic influences per distinct shape.
         let caches: Vec<AntisymmetricRankineCache> = unique
@@ -211,6 +199,15 @@ impl SwayRollHull {
     }
 }
 
+/// The lateral Haskind integral at −ω from the one at ω: the radiation
+/// potentials at a negative encounter frequency are the complex conjugates
+/// of those at |ω| (docs/theory.md §5.4), and I = −i Σ φ w with real
+/// weights, so I(−ω) = −i conj(Σ φ w) = −conj(I(ω)) (the heave integral
+/// Σ φ₃ w has no −i and is simply conjugated, §6.4).
+pub fn negative_frequency_haskind(value: Complex64) -> Complex64 {
+    -value.conj()
+}
+
 /// [`lateral_haskind_weights`] of a coarse mesh (into `coarse_out`) and of
 /// its refinement (every panel halved, into `fine_out`) together, deep
 /// water: w = 2k (sin β Re e Δz − Im e Δy) with e = e^{kz + iky sin β} at
@@ -255,6 +252,29 @@ fn lateral_weights_nested(
 mod tests {
     use super::*;
     use crate::sections::lewis::LewisForm;
+
+    /// [`negative_frequency_haskind`] is the integral of the conjugated
+    /// potentials (1e-14 of |I|).
+    #[test]
+    fn negative_frequency_conjugates_the_potentials() {
+        use crate::sections::antisymmetric::SwayRollRadiation;
+        use crate::sections::antisymmetric_excitation::lateral_haskind_integral;
+        use crate::sections::radiation::Frequency;
+        let f = LewisForm::fit(3.5, 1.0, 0.95).expect("Lewis form");
+        let mesh = SectionShape::new(f.contour(64)).mesh(24, 10);
+        let water = Water::deep(1000.0, 9.81);
+        let r = SwayRollRadiation::new(&mesh, Frequency::Finite(1.7), &water).expect("solves");
+        for j in 0..2 {
+            let conj: Vec<Complex64> = r.potential[j].iter().map(|p| p.conj()).collect();
+            let direct = lateral_haskind_integral(&mesh, &conj, 0.4, 0.7);
+            let value = lateral_haskind_integral(&mesh, &r.potential[j], 0.4, 0.7);
+            let mapped = negative_frequency_haskind(value);
+            assert!(
+                (direct - mapped).norm() <= 1e-14 * value.norm(),
+                "{direct} vs {mapped}"
+            );
+        }
+    }
 
     /// The nested weights equal the direct ones on both meshes (1e-12 of
     /// the largest: the step products round differently).

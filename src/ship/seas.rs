@@ -368,12 +368,27 @@ pub(super) fn fatigue(
                 span.0, span.1
             ),
         );
-        let b = c.check(
-            &format!("location[{i}].section_modulus"),
-            l.section_modulus,
-            &|v| v > 0.0 && v <= 1e4,
-            "a section modulus in m3, 0 < Z <= 1e4",
-        );
+        // With a place in the section (y, Z_h, ω) the modulus is the
+        // point's own and signed: negative below the neutral axis, where
+        // hogging compresses (docs/theory.md §11.8).
+        let in_section = l.y.is_some()
+            || l.horizontal_section_modulus.is_some()
+            || l.sectorial_coordinate.is_some();
+        let b = if in_section {
+            c.check(
+                &format!("location[{i}].section_modulus"),
+                l.section_modulus,
+                &|v| v != 0.0 && v.abs() <= 1e4,
+                "a section modulus of the point in m3, 0 < |Z| <= 1e4, negative below the neutral axis",
+            )
+        } else {
+            c.check(
+                &format!("location[{i}].section_modulus"),
+                l.section_modulus,
+                &|v| v > 0.0 && v <= 1e4,
+                "a section modulus in m3, 0 < Z <= 1e4",
+            )
+        };
         if l.name.trim().is_empty() {
             ok = false;
             c.push(&format!("location[{i}].name"), "\"\"", "a non-empty name");

@@ -13,6 +13,23 @@ use crate::quadrature::GAUSS5;
 use crate::simd::weighted_sum;
 use num_complex::Complex64;
 
+/// The boundaries of the integration intervals over [`start`, `end`] ∩
+/// the beam (`nodes`): every node and breakpoint inside, sorted, without
+/// repeats (within 1e-12 of the span).
+pub fn integration_cuts(nodes: &[f64], start: f64, end: f64, breakpoints: &[f64]) -> Vec<f64> {
+    let (lo, hi) = (start.max(nodes[0]), end.min(nodes[nodes.len() - 1]));
+    let mut cuts: Vec<f64> = nodes
+        .iter()
+        .chain(breakpoints)
+        .copied()
+        .filter(|&x| x > lo && x < hi)
+        .chain([lo, hi])
+        .collect();
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (hi - lo).abs().max(1.0));
+    cuts
+}
+
 /// Quadrature points, weights and mode values along the hull.
 #[derive(Debug, Clone)]
 pub struct HullQuadrature {
@@ -36,17 +53,7 @@ impl HullQuadrature {
     /// Quadrature over [`start`, `end`] ∩ the beam, with extra interval
     /// boundaries at `breakpoints` (e.g. hull stations).
     pub fn new(modes: &DryModes, start: f64, end: f64, breakpoints: &[f64]) -> HullQuadrature {
-        let nodes = modes.x();
-        let (lo, hi) = (start.max(nodes[0]), end.min(nodes[nodes.len() - 1]));
-        let mut cuts: Vec<f64> = nodes
-            .iter()
-            .chain(breakpoints)
-            .copied()
-            .filter(|&x| x > lo && x < hi)
-            .chain([lo, hi])
-            .collect();
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (hi - lo).abs().max(1.0));
+        let cuts = integration_cuts(modes.x(), start, end, breakpoints);
         let n_modes = modes.modes.len();
         let mut q = HullQuadrature {
             x: Vec::new(),

@@ -230,6 +230,7 @@ const CASES: &[Case] = &[
     case(B, "y = 5.0", "y = 500.0", "fatigue.location[0].y", "a transverse position in m from the centreplane (to port +), |y| <= 200"),
     case(B, "horizontal_section_modulus = 4.0", "horizontal_section_modulus = -4.0", "fatigue.location[0].horizontal_section_modulus", "a horizontal section modulus I_z/|y| in m3, 0 < Z_h <= 1e4"),
     case(B, "horizontal_section_modulus = 4.0\n", "", "fatigue.location[0].horizontal_section_modulus", "the horizontal section modulus I_z/|y| of a point off the centreplane"),
+    case(B, "section_modulus = 2.0\ny = 5.0", "section_modulus = 0.0\ny = 5.0", "fatigue.location[0].section_modulus", "a section modulus of the point in m3, 0 < |Z| <= 1e4, negative below the neutral axis"),
     case(B, "sectorial_coordinate = 1.0", "sectorial_coordinate = 1.0e6", "fatigue.location[0].sectorial_coordinate", "a sectorial coordinate in m2, |omega| <= 1e4"),
     case(B, "warping_constant = 10.0", "warping_constant = 0.0", "fatigue.location[0].warping_constant", "a warping constant I_w > 0 in m6"),
     case(B, "warping_constant = 10.0\n", "", "fatigue.location[0].warping_constant", "the section's warping constant I_w (m6) with sectorial_coordinate"),

@@ -183,6 +183,12 @@ impl Simulation {
         );
         let assessed = ResponseModel::new(ship, hull, &modes, &sections);
         let mut warnings = Vec::new();
+        if ship.structure.horizontal.is_some() {
+            warnings.push(
+                "the time domain is vertical: [structure.horizontal] is not simulated, and the stress columns are vertical bending only (springing run combines the lateral stresses, docs/theory.md §11.8)"
+                    .to_string(),
+            );
+        }
         let mut timings = SimulationTimings {
             model: start.elapsed().as_secs_f64(),
             ..Default::default()

@@ -10,7 +10,7 @@ use super::excitation::{froude_krylov_segments, generalized_excitation};
 use super::quadrature::LateralQuadrature;
 use super::restoring::roll_restoring;
 use crate::interpolation::{pchip_slopes, pchip_slopes_into, HermiteWeights, Pchip, PchipSampler};
-use crate::sections::sway_roll_hull::SwayRollHull;
+use crate::sections::sway_roll_hull::{negative_frequency_haskind, SwayRollHull};
 use crate::ship::Hull;
 use crate::strip::diffraction::Encounter;
 use crate::strip::radiation::GeneralizedRadiation;
@@ -155,7 +155,8 @@ impl<'a> LateralStripModel<'a> {
     /// (docs/theory.md §11.5): the Froude–Krylov force on each station's
     /// exact contour and the diffraction by the Haskind integrals of the
     /// sections at |ω_e| (PCHIP over the four grid frequencies around it;
-    /// conjugated at ω_e < 0), along the hull by PCHIP, with the incident
+    /// at ω_e < 0 the potentials are conjugated, which turns I into −Ī,
+    /// [`negative_frequency_haskind`]), along the hull by PCHIP, with the incident
     /// phase at the quadrature points.
     pub fn excitation(&self, e: &Encounter) -> (Vec<Complex64>, Vec<Complex64>) {
         let sin_beta = e.heading.sin();
@@ -194,7 +195,12 @@ impl<'a> LateralStripModel<'a> {
                             pchip_slopes_into(window, &y, &mut slope);
                             at.combine(&y, &slope)
                         };
-                        Complex64::new(part(&|v| v.re), sign * part(&|v| v.im))
+                        let value = Complex64::new(part(&|v| v.re), part(&|v| v.im));
+                        if sign < 0.0 {
+                            negative_frequency_haskind(value)
+                        } else {
+                            value
+                        }
                     })
                 })
             })

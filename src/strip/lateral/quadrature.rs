@@ -8,6 +8,7 @@
 //! the vertical [`crate::strip::HullQuadrature`].
 
 use crate::quadrature::GAUSS5;
+use crate::strip::quadrature::integration_cuts;
 
 /// What lateral strip theory needs of a set of modes.
 pub trait LateralShapes {
@@ -46,17 +47,7 @@ impl LateralQuadrature {
         end: f64,
         breakpoints: &[f64],
     ) -> LateralQuadrature {
-        let nodes = modes.nodes();
-        let (lo, hi) = (start.max(nodes[0]), end.min(nodes[nodes.len() - 1]));
-        let mut cuts: Vec<f64> = nodes
-            .iter()
-            .chain(breakpoints)
-            .copied()
-            .filter(|&x| x > lo && x < hi)
-            .chain([lo, hi])
-            .collect();
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (hi - lo).abs().max(1.0));
+        let cuts = integration_cuts(modes.nodes(), start, end, breakpoints);
         let mut q = LateralQuadrature {
             x: Vec::new(),
             weight: Vec::new(),
