@@ -235,3 +235,27 @@ fn beam_sea_roll_resonance_at_the_natural_roll_frequency() {
     );
     assert!((at / w - 1.0).abs() < 0.01, "peak at {at} vs {w}");
 }
+
+/// The shipped barge's lateral strip model (the Hermite-basis route of
+/// the solved sections): A_kl(U) = A_lk(−U), B_kl(U) = B_lk(−U) for every
+/// pair of the 9 lateral modes, and symmetric A, B at rest; exact in the
+/// formula, 1e-8 of the largest entry allows round-off.
+#[test]
+fn reciprocity_of_the_barge_under_speed_reversal() {
+    let (ship, modes, sections) = barge(&grid());
+    let m = model(&ship, &modes, &sections);
+    for (omega, speed) in [(0.5, 5.0), (1.4, -3.0), (2.6, 8.0)] {
+        let plus = m.strip.radiation(omega, speed);
+        let minus = m.strip.radiation(omega, -speed);
+        for (p, q) in [
+            (&plus.added_mass, &minus.added_mass),
+            (&plus.damping, &minus.damping),
+        ] {
+            let worst = (p - q.transpose()).amax();
+            assert!(worst <= 1e-8 * p.amax(), "{worst:e} of {:e}", p.amax());
+        }
+        let rest = m.strip.radiation(omega, 0.0);
+        let asym = (&rest.added_mass - rest.added_mass.transpose()).amax();
+        assert!(asym <= 1e-12 * rest.added_mass.amax(), "{asym:e}");
+    }
+}

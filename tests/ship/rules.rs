@@ -296,7 +296,7 @@ const CASES: &[Case] = &[
     case(B, "stress_concentration = 1.0", "stress_concentration = 0.0", "fatigue.stress_concentration", "a stress concentration factor, 0 < K <= 20"),
     case(B, "[fatigue]\nsection_modulus = 2.0", "[fatigue]\nsection_modulus = -2.0", "fatigue.section_modulus", "a section modulus in m3, 0 < Z <= 1e4"),
     case(B, "x = 25.0", "x = 125.0", "fatigue.location[0].x", "a position on the hull girder"),
-    case(B, "x = 25.0\nsection_modulus = 2.0", "x = 25.0\nsection_modulus = 0.0", "fatigue.location[0].section_modulus", "a section modulus in m3, 0 < Z <= 1e4"),
+    case(B, "x = 25.0\nsection_modulus = 2.0\ny = 5.0\nhorizontal_section_modulus = 4.0\nsectorial_coordinate = 1.0\nwarping_constant = 10.0", "x = 25.0\nsection_modulus = -2.0", "fatigue.location[0].section_modulus", "a section modulus in m3, 0 < Z <= 1e4"),
     case(B, "name = \"quarter\"", "name = \"\"", "fatigue.location[0].name", "a non-empty name"),
     // [[area]], [[operating]] and the route's fatigue fields
     case(R, "name = \"lake\"", "name = \" \"", "area[0].name", "a non-empty name"),

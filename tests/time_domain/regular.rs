@@ -26,7 +26,15 @@ fn check(condition: usize, omega_wave: f64) {
         transient < 1e-3,
         "ω₀ = {omega_wave}: steady state not reached, {transient:e}"
     );
-    assert!(sim.warnings.is_empty(), "{:?}", sim.warnings);
+    // The shipped laker has [structure.horizontal], which the time domain
+    // says it does not simulate; nothing else may warn.
+    assert!(
+        sim.warnings
+            .iter()
+            .all(|w| w.starts_with("the time domain is vertical")),
+        "{:?}",
+        sim.warnings
+    );
     for name in ["heave", "pitch", "q_2", "bending_moment_midship"] {
         let h = &sim.harmonics[column(&sim, name)];
         let amplitude = h.simulated_amplitude / h.frequency_domain_amplitude - 1.0;
