@@ -796,10 +796,94 @@ fn great_lakes_cases(root: &Path) -> Result<Vec<Case>, Error> {
     ])
 }
 
+/// Semicircle sway (docs/theory.md §11.2): the close-fit panel method with
+/// antisymmetric images and the interior lid, at the hull sweep's default
+/// numerics, against the antisymmetric multipole solution on the exact map
+/// (64/128 terms, extrapolated), a22 and b22 over ω²B/2g = 0.1 … 4.
+fn sway_semicircle_case() -> Result<Case, Error> {
+    let form = LewisForm::fit(2.0, 1.0, std::f64::consts::FRAC_PI_4)
+        .ok_or_else(|| not_a_map(BUILT_IN, "semicircle", 1.0))?;
+    let shape = crate::sections::multipole_antisymmetric::section_polygon(&form, 256);
+    let water = Water::deep(1000.0, 9.81);
+    let solver = SectionSolver::default();
+    let scale = water.density * std::f64::consts::PI / 2.0; // ρπR²/2, R = 1
+    let damping_scale = scale * (water.gravity).sqrt(); // ρπR²/2 · √(g/R)
+    let mut rows = Vec::new();
+    let (mut a_engine, mut a_exact, mut b_engine, mut b_exact) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let frequencies = [0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0];
+    let exact: Vec<_> = frequencies
+        .iter()
+        .map(|&nd| {
+            let omega = (nd * water.gravity).sqrt();
+            crate::sections::multipole_antisymmetric::sway_roll_multipole_reference(
+                &form, omega, &water,
+            )
+        })
+        .collect();
+    let peak_b = exact
+        .iter()
+        .map(|e| e.damping[0][0])
+        .fold(0.0_f64, f64::max);
+    for (&nd, e) in frequencies.iter().zip(&exact) {
+        let omega = (nd * water.gravity).sqrt();
+        let c = solver.sway_roll(&shape, Frequency::Finite(omega), &water)?;
+        let (a, b) = (c.added_mass.m22, c.damping.m22);
+        let (ae, be) = (e.added_mass[0][0], e.damping[0][0]);
+        rows.push(Row {
+            quantity: format!("a22/(ρπR²/2) at ω²B/2g = {nd}"),
+            engine: a / scale,
+            reference: ae / scale,
+            error: rel(a, ae),
+            tolerance: 0.01,
+        });
+        rows.push(Row {
+            quantity: format!("b22/(ρπR²/2 √(g/R)) at ω²B/2g = {nd}"),
+            engine: b / damping_scale,
+            reference: be / damping_scale,
+            error: (b - be).abs() / be.max(0.2 * peak_b),
+            tolerance: 0.02,
+        });
+        a_engine.push((nd, a / scale));
+        a_exact.push((nd, ae / scale));
+        b_engine.push((nd, b / damping_scale));
+        b_exact.push((nd, be / damping_scale));
+    }
+    Ok(Case {
+        id: "sway-semicircle".into(),
+        title: "Semicircle: sway added mass and damping (the antisymmetric problem)".into(),
+        what: "Sway of a semicircle by the close-fit panel method with antisymmetric images and the interior lid (src/sections/antisymmetric.rs, the hull sweep's default meshes and Richardson step, on a 256-chord polygon) against the exact multipole solution.".into(),
+        source: "The engine's independent antisymmetric multipole solver (src/sections/multipole_antisymmetric.rs: the wave dipole ∂G/∂y and odd wave-free multipoles on the exact map, 64 and 128 terms extrapolated, ≈1e-6), which itself lies within 0.45 of its tolerance of Vugts' (1968) theoretical sway curves (tests/sections/multipole_sway.rs).".into(),
+        tolerance_reason: "The issue's: 1 % on a22, 2 % on b22 (relative to 20 % of its peak where b22 is small at low frequency).".into(),
+        rows,
+        overlays: vec![
+            Overlay {
+                title: "Semicircle sway added mass".into(),
+                x_label: "ω²B/2g".into(),
+                y_label: "a22/(ρπR²/2)".into(),
+                curves: vec![
+                    Curve::engine("close-fit panels with the lid", a_engine),
+                    Curve::reference("multipoles (exact)", a_exact),
+                ],
+            },
+            Overlay {
+                title: "Semicircle sway damping".into(),
+                x_label: "ω²B/2g".into(),
+                y_label: "b22/(ρπR²/2 √(g/R))".into(),
+                curves: vec![
+                    Curve::engine("close-fit panels with the lid", b_engine),
+                    Curve::reference("multipoles (exact)", b_exact),
+                ],
+            },
+        ],
+    })
+}
+
 /// Runs every case; `root` is the repository root (for `ships/`).
 pub fn run(root: &Path) -> Result<Validation, Error> {
     let mut cases = vec![beam_case()?];
     cases.extend(section_cases()?);
+    cases.push(sway_semicircle_case()?);
     cases.push(rectangle_infinite_case()?);
     cases.push(semicircle_experiments_case()?);
     cases.push(springing_range_case(root)?);

@@ -18,8 +18,11 @@
 //! ζ axis Z' is real, Re F_m = ρ^{−2m} and ∂/∂η Re F_m = −K Z'(ρ) ρ^{−2m}.
 //! The body condition ∂φ/∂n = n_z is imposed in the least-squares sense at
 //! 4(N+1) points on the contour; a and b follow from the same pressure
-//! integral as the close-fit method. Convergence in N is exponential for
-//! smooth maps.
+//! integral as the close-fit method. Convergence in N is algebraic, not
+//! exponential: the body meets the free surface at a right angle, where
+//! the solution is singular (on the semicircle 16 and 32 terms agree to
+//! 1e-4 in a and 5e-4 in b, tests/sections/multipole.rs; the antisymmetric
+//! multipoles converge as N⁻², [`super::multipole_antisymmetric`]).
 
 use super::conformal::{ConformalMap, SectionMap};
 use super::green::pulsating_source;
