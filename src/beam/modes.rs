@@ -332,8 +332,9 @@ fn modal_loads(beam: &Beam, v: &[f64], lambda: f64) -> (Vec<f64>, Vec<f64>) {
     (moment, shear)
 }
 
-/// Sign changes of the deflection, ignoring values below 1e-9 of the largest.
-fn zero_crossings(w: &[f64]) -> usize {
+/// Sign changes of nodal values (a deflection, a twist), ignoring values
+/// below 1e-9 of the largest; the lateral modes count their nodes with it.
+pub(super) fn zero_crossings(w: &[f64]) -> usize {
     let big = w.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
     let mut last = 0.0;
     let mut count = 0;

@@ -126,22 +126,11 @@ impl SwayRollHull {
     }
 
     /// The Haskind integrals [I₂, I₄] (docs/theory.md §11.2) of station
-    /// `station` at grid frequency `frequency_index` for wavenumber `k` and
-    /// sin β, Richardson-extrapolated like the coefficients; 0 without
-    /// immersed area.
-    pub fn haskind(
-        &self,
-        station: usize,
-        frequency_index: usize,
-        k: f64,
-        sin_beta: f64,
-    ) -> [Complex64; 2] {
-        self.haskind_window(station, frequency_index..frequency_index + 1, k, sin_beta)[0]
-    }
-
-    /// [`SwayRollHull::haskind`] at the grid frequencies `frequencies`,
-    /// with the panel weights computed once per distinct mesh (neighbouring
-    /// frequencies mostly share their meshes) for both potentials.
+    /// `station` at the grid frequencies `frequencies` for wavenumber `k`
+    /// and sin β, Richardson-extrapolated like the coefficients (0 without
+    /// immersed area), with the panel weights computed once per distinct
+    /// mesh (neighbouring frequencies mostly share their meshes) for both
+    /// potentials.
     pub fn haskind_window(
         &self,
         station: usize,

@@ -197,3 +197,50 @@ fn excitation_integrals() {
     assert!(close(e[1], f[0] * xi + speed_factor * f[0] * l));
     assert!(close(e[2], f[1] * l));
 }
+
+/// The Hermite-basis tensors (`strip::lateral::basis`, the route the model
+/// uses) give the direct formula's A and B on the PCHIP-sampled sectional
+/// data: the same sums regrouped, 1e-10 of the largest entry.
+#[test]
+fn hermite_basis_equals_the_direct_formula() {
+    use springing::interpolation::{pchip_slopes, PchipSampler};
+    use springing::strip::lateral::basis::LateralRadiationBasis;
+    let (_, q) = quadrature();
+    let knots: Vec<f64> = (0..=12).map(|i| 100.0 * i as f64 / 12.0).collect();
+    let sampler = PchipSampler::new(knots.clone(), &q.x);
+    let basis = LateralRadiationBasis::new(&q, &sampler);
+    let at_knots = |c: &[f64; 4]| -> Vec<f64> {
+        // A bump so that PCHIP is not exact: c(x) (1 + 0.3 sin(x/9)).
+        knots
+            .iter()
+            .map(|&x| eval(c, x) * (1.0 + 0.3 * (x / 9.0).sin()))
+            .collect()
+    };
+    let entries = |c: [&[f64; 4]; 3]| c.map(|c| at_knots(c));
+    let (a, b) = (entries([&A22, &A24, &A44]), entries([&B22, &B24, &B44]));
+    let slopes = |v: &[Vec<f64>; 3]| [0, 1, 2].map(|e| pchip_slopes(&knots, &v[e]));
+    let (sa, sb) = (slopes(&a), slopes(&b));
+    let sampled = |v: &[Vec<f64>; 3]| -> Vec<SwayRoll> {
+        let s = [0, 1, 2].map(|e| sampler.sample(&v[e]));
+        (0..q.x.len())
+            .map(|i| [[s[0][i], s[1][i]], [s[1][i], s[2][i]]])
+            .collect()
+    };
+    let (qa, qb) = (sampled(&a), sampled(&b));
+    for (omega, speed) in [(0.6, 4.0), (1.9, -7.0)] {
+        let direct = lateral_radiation(&q, &qa, &qb, omega, speed);
+        let fast = basis.radiation(
+            [0, 1, 2].map(|e| (a[e].as_slice(), sa[e].as_slice())),
+            [0, 1, 2].map(|e| (b[e].as_slice(), sb[e].as_slice())),
+            omega,
+            speed,
+        );
+        for (x, y) in [
+            (&fast.added_mass, &direct.added_mass),
+            (&fast.damping, &direct.damping),
+        ] {
+            let worst = (x - y).amax();
+            assert!(worst <= 1e-10 * y.amax(), "{worst:e} of {:e}", y.amax());
+        }
+    }
+}

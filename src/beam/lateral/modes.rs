@@ -175,7 +175,7 @@ impl LateralModes {
                     .fold(0.0_f64, |a, b| if b.abs() > a.abs() { b } else { a });
             let by_max = end.abs() < VANISHING_BOW_VALUE * largest.abs();
             let s = if by_max { largest } else { end };
-            let nodes = sign_changes(&shape);
+            let nodes = crate::beam::modes::zero_crossings(&shape);
             kinds.push(if horizontal {
                 LateralKind::Horizontal { nodes }
             } else {
@@ -369,22 +369,4 @@ impl LateralModes {
 
 fn dot(n: &LateralElementVector, a: &LateralElementVector) -> f64 {
     n.iter().zip(a).map(|(p, q)| p * q).sum()
-}
-
-/// Sign changes of nodal values, ignoring values below 1e-9 of the largest
-/// (as the vertical modes, docs/theory.md §2.5).
-fn sign_changes(w: &[f64]) -> usize {
-    let big = w.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
-    let mut last = 0.0;
-    let mut count = 0;
-    for &v in w {
-        if v.abs() <= 1e-9 * big {
-            continue;
-        }
-        if last != 0.0 && (v > 0.0) != (last > 0.0) {
-            count += 1;
-        }
-        last = v;
-    }
-    count
 }

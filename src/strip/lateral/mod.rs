@@ -31,4 +31,4 @@ pub use quadrature::{LateralQuadrature, LateralShapes};
 
 /// A 2 × 2 sectional matrix over (sway, roll about the waterline centre):
 /// `[[c22, c24], [c42, c44]]` (docs/theory.md §11.2).
-pub type SwayRoll = [[f64; 2]; 2];
+pub use crate::sections::sway_roll_hull::SwayRoll;

@@ -33,17 +33,3 @@ pub fn roll_restoring(q: &LateralQuadrature, c44: &[f64]) -> DMatrix<f64> {
     }
     c
 }
-
-/// c₄₄ of one slice: ρ g (B³/12 + A z_B) − m g z_g, N m/m per rad.
-pub fn slice_roll_restoring(
-    density: f64,
-    gravity: f64,
-    breadth: f64,
-    area: f64,
-    buoyancy_height: f64,
-    mass_per_length: f64,
-    mass_centre_height: f64,
-) -> f64 {
-    density * gravity * (breadth.powi(3) / 12.0 + area * buoyancy_height)
-        - mass_per_length * gravity * mass_centre_height
-}
