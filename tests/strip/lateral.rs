@@ -216,7 +216,7 @@ fn hermite_basis_equals_the_direct_formula() {
             .map(|&x| eval(c, x) * (1.0 + 0.3 * (x / 9.0).sin()))
             .collect()
     };
-    let entries = |c: [&[f64; 4]; 3]| c.map(|c| at_knots(c));
+    let entries = |c: [&[f64; 4]; 3]| c.map(&at_knots);
     let (a, b) = (entries([&A22, &A24, &A44]), entries([&B22, &B24, &B44]));
     let slopes = |v: &[Vec<f64>; 3]| [0, 1, 2].map(|e| pchip_slopes(&knots, &v[e]));
     let (sa, sb) = (slopes(&a), slopes(&b));
